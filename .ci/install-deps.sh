@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Installs the Debian packages aegsbfn needs to build everything and run
+# its tests, examples and benchmarks. Run as root on Debian 12.
+set -euo pipefail
+export DEBIAN_FRONTEND=noninteractive
+apt-get update
+apt-get install -y --no-install-recommends \
+  build-essential cmake clang-14 libclang-rt-14-dev \
+  libeigen3-dev libsimbody-dev catch2 libbenchmark-dev \
+  libyaml-cpp-dev libcli11-dev liburdfdom-tools

@@ -1,0 +1,32 @@
+# Unit tests (Catch2 v2). Each area adds its own executable through
+# aegsbfn_add_test(); every TEST_CASE becomes one CTest test.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(aegsbfn_catch_main STATIC support/catch_main.cpp)
+target_link_libraries(aegsbfn_catch_main PUBLIC Catch2::Catch2)
+target_compile_features(aegsbfn_catch_main PUBLIC cxx_std_20)
+
+# aegsbfn_add_test(NAME SOURCES... [LIBS libs...] [LABELS labels...])
+function(aegsbfn_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE aegsbfn::aegsbfn aegsbfn_catch_main aegsbfn_warnings ${ARG_LIBS})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
+  target_compile_definitions(${name} PRIVATE
+    AEGSBFN_MODEL_DIR="${AEGSBFN_MODEL_DIR}"
+    AEGSBFN_TEST_DATA_DIR="${CMAKE_CURRENT_FUNCTION_LIST_DIR}/data"
+    AEGSBFN_PROJECT_VERSION="${PROJECT_VERSION}")
+  set(labels unit)
+  if(ARG_LABELS)
+    set(labels ${ARG_LABELS})
+  endif()
+  catch_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(core)
+foreach(area network growth learning io kinematics hardware simbody examples packaging)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
