@@ -1,0 +1,8 @@
+cmake_minimum_required(VERSION 3.21)
+project(aegsbfn_consumer LANGUAGES CXX)
+find_package(aegsbfn CONFIG REQUIRED)
+include(${CMAKE_CURRENT_SOURCE_DIR}/../extract_readme_example.cmake)
+aegsbfn_extract_readme_example(${AEGSBFN_README} ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp)
+add_executable(aegsbfn_consumer ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp)
+target_link_libraries(aegsbfn_consumer PRIVATE aegsbfn::aegsbfn)
+target_compile_options(aegsbfn_consumer PRIVATE -Wall -Wextra -Wpedantic -Werror)

@@ -1,0 +1,16 @@
+# Writes the C++ example between the readme-example markers of README.md to
+# OUTPUT (a function so both consumer projects share it).
+function(aegsbfn_extract_readme_example readme output)
+  file(READ ${readme} _text)
+  string(FIND "${_text}" "<!-- readme-example:begin -->" _begin)
+  string(FIND "${_text}" "<!-- readme-example:end -->" _end)
+  if(_begin EQUAL -1 OR _end EQUAL -1)
+    message(FATAL_ERROR "${readme}: readme-example markers not found")
+  endif()
+  math(EXPR _len "${_end} - ${_begin}")
+  string(SUBSTRING "${_text}" ${_begin} ${_len} _block)
+  string(REGEX REPLACE "^.*```cpp\n" "" _block "${_block}")
+  string(REGEX REPLACE "```.*$" "" _block "${_block}")
+  file(WRITE ${output} "${_block}")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${readme})
+endfunction()
