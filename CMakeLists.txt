@@ -10,6 +10,7 @@ include(CMakePackageConfigHelpers)
 option(AEGSBFN_BUILD_TESTS "Build the unit tests" ${PROJECT_IS_TOP_LEVEL})
 option(AEGSBFN_BUILD_EXAMPLES "Build the example programs" ${PROJECT_IS_TOP_LEVEL})
 option(AEGSBFN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
+option(AEGSBFN_BUILD_FUZZERS "Build the libFuzzer harnesses (clang only)" OFF)
 option(AEGSBFN_WITH_SIMBODY "Provide the aegsbfn::simbody bridge target" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -30,3 +30,7 @@ foreach(area network growth learning io kinematics hardware simbody examples pac
     add_subdirectory(${area})
   endif()
 endforeach()
+
+if(AEGSBFN_BUILD_FUZZERS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
+endif()
