@@ -11,6 +11,11 @@
 //    therefore disagrees with the library about object layout and crashes.
 //    The aegsbfn::simbody target passes -UNDEBUG; this check catches builds
 //    that bypass the target.
+//  * clang 14 with libstdc++ 12 in C++20 mode instantiates std::vector's
+//    (now constexpr) members inside SimTK::MultibodyGraphMaker's class body,
+//    where its element types are still incomplete, and fails. The project
+//    does not use that class, so under clang its header is skipped by
+//    defining its include guard.
 #pragma once
 
 #include "aegsbfn/core/config.hpp"
@@ -34,6 +39,10 @@ constexpr bool operator==(const T& a, const T& b) noexcept {
   return int(a) == int(b);
 }
 }  // namespace SimTK
+#endif
+
+#if defined(__clang__) && __clang_major__ < 15 && __cplusplus > 201703L
+#define SimTK_SIMMATH_MULTIBODY_GRAPH_MAKER_H_
 #endif
 
 #include "Simbody.h"
