@@ -1,0 +1,173 @@
+// aegsbfn/learning/gullapalli_actor.hpp - the Gullapalli (1990) stochastic
+// real-valued actor over its own growing Gaussian softmax network
+// (paper eqs. 1 and 4).
+//
+//   u_j(t) = u_max_j * g( sum_i w_ij b_i(s(t)) + n_j(t) )              (1)
+//   g(x)   = 2 / (1 + exp(-x)) - 1   ( = tanh(x/2), onto (-1, 1) )
+//   w_ij  <- w_ij + alpha delta(t) n_j(t) b_i(s(t))                    (4)
+//
+// The noise n(t) is given by the caller (the agent draws it from its
+// NoisePolicy); the update correlates it with the TD error: noise that led
+// to a better-than-expected outcome is built into the weights. The growth
+// policy sees h(t) = max_j |delta(t) n_j(t)| (ALGORITHM.md §2 reading for
+// several action dimensions).
+//
+// Thread safety: not thread-safe; one actor per agent.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "aegsbfn/core/assert.hpp"
+#include "aegsbfn/core/error.hpp"
+#include "aegsbfn/core/types.hpp"
+#include "aegsbfn/growth/growth_policy.hpp"
+#include "aegsbfn/network/gaussian_softmax_network.hpp"
+
+namespace aegsbfn {
+
+/// Actor hyper-parameters; defaults are the stand-up experiment's (§4.1).
+struct GullapalliParams {
+  double alpha = 0.1;  ///< actor learning rate, >= 0
+  /// u_max_j, the action bound per dimension (action units, e.g. rad per
+  /// step): one entry applies to every dimension, else one per dimension.
+  std::vector<double> uMax{3.14159265358979323846 / 36.0};
+
+  /// @param actionDim the actor's number of outputs.
+  void validate(ProblemList& problems, Index actionDim) const {
+    if (!(std::isfinite(alpha) && alpha >= 0.0))
+      problems.add("alpha must be finite and >= 0, got ", alpha);
+    if (uMax.size() != 1 && Index(uMax.size()) != actionDim)
+      problems.add("uMax must have 1 or ", actionDim, " (action dimension) entries, got ",
+                   uMax.size());
+    for (std::size_t j = 0; j < uMax.size(); ++j)
+      if (!(std::isfinite(uMax[j]) && uMax[j] > 0.0))
+        problems.add("uMax[", j, "] must be finite and > 0, got ", uMax[j]);
+  }
+};
+
+/// @tparam StateDim state dimension (fixed > 0, or Dynamic).
+/// @tparam ActionDim action dimension (fixed > 0, or Dynamic).
+/// @tparam Growth the actor network's growth policy (GrowthPolicyFor).
+/// @tparam Scalar float or double.
+template <int StateDim, int ActionDim, class Growth, class Scalar = double>
+class GullapalliActor {
+ public:
+  using Network = GaussianSoftmaxNetwork<StateDim, ActionDim, Scalar>;
+  using Workspace = typename Network::Workspace;
+  using StateVector = typename Network::StateVector;
+  using ActionVector = typename Network::OutputVector;
+  using Params = GullapalliParams;
+  using GrowthPolicy = Growth;
+  static_assert(GrowthPolicyFor<Growth, Network>,
+                "GullapalliActor: Growth must satisfy GrowthPolicyFor<Growth, Network>");
+
+  /// @param network the policy network (may already hold units).
+  /// @param growth its growth policy.
+  /// @param params validated here; throws std::invalid_argument listing every problem.
+  GullapalliActor(Network network, Growth growth, Params params = {})
+      : network_(std::move(network)),
+        growth_(std::move(growth)),
+        params_(checked(params, network_.outDim())),
+        ws_(network_.makeWorkspace()),
+        scratch_(network_.makeWorkspace()),
+        state_(StateVector::Zero(network_.stateDim())),
+        uMax_(ActionVector::Zero(network_.outDim())),
+        noise_(ActionVector::Zero(network_.outDim())),
+        action_(ActionVector::Zero(network_.outDim())) {
+    for (Index j = 0; j < uMax_.size(); ++j)
+      uMax_(j) = Scalar(params_.uMax.size() == 1 ? params_.uMax[0] : params_.uMax[j]);
+  }
+
+  /// g(x) = 2 / (1 + exp(-x)) - 1, computed as tanh(x/2).
+  [[nodiscard]] static Scalar squash(Scalar x) noexcept { return std::tanh(x / Scalar(2)); }
+
+  /// Trial start: the growth policy's beginTrial.
+  void beginTrial() { growth_.beginTrial(network_); }
+
+  /// eq. 1: evaluates the network at s(t) and returns u(t) for noise n(t).
+  /// The evaluation and n are kept for update() and grow().
+  /// @param s s(t), finite (throws otherwise).
+  /// @param noise n(t), actionDim() entries (pre-squash units).
+  template <class DerivedS, class DerivedN>
+  const ActionVector& act(const Eigen::MatrixBase<DerivedS>& s,
+                          const Eigen::MatrixBase<DerivedN>& noise) {
+    network_.evaluate(s, ws_);
+    state_ = s.template cast<Scalar>();
+    noise_ = noise.template cast<Scalar>();
+    for (Index j = 0; j < action_.size(); ++j)
+      action_(j) = uMax_(j) * squash(ws_.output()(j) + noise_(j));
+    return action_;
+  }
+
+  /// u = u_max g(W^T b(s)) with n = 0, in a scratch workspace (the trial's
+  /// evaluation is left untouched).
+  template <class Derived>
+  [[nodiscard]] ActionVector greedyAction(const Eigen::MatrixBase<Derived>& s) {
+    network_.evaluate(s, scratch_);
+    ActionVector u(action_.size());
+    for (Index j = 0; j < u.size(); ++j) u(j) = uMax_(j) * squash(scratch_.output()(j));
+    return u;
+  }
+
+  /// eq. 4 with the basis and noise of the last act().
+  /// @param delta a finite TD error.
+  void update(Scalar delta) {
+    AEGSBFN_ASSERT(std::isfinite(double(delta)), "GullapalliActor::update: non-finite delta");
+    AEGSBFN_ASSERT(ws_.generation() == network_.generation(), "GullapalliActor: stale workspace");
+    auto w = network_.weightMatrix();
+    const Scalar rate = Scalar(params_.alpha) * delta;
+    for (Index j = 0; j < w.cols(); ++j) w.col(j) += (rate * noise_(j)) * ws_.basis();
+  }
+
+  /// h(t) = max_j |delta n_j(t)|.
+  [[nodiscard]] Scalar growthSignal(Scalar delta) const noexcept {
+    Scalar h = Scalar(0);
+    for (Index j = 0; j < noise_.size(); ++j) h = std::max(h, std::abs(delta * noise_(j)));
+    return h;
+  }
+
+  /// Runs the growth policy at s(t) with h = growthSignal(delta).
+  GrowthEvent grow(Scalar delta) {
+    return growth_.afterStep(network_, state_, ws_, growthSignal(delta));
+  }
+
+  // ------------------------------------------------------------ access
+  [[nodiscard]] Index actionDim() const noexcept { return network_.outDim(); }
+  [[nodiscard]] Network& network() noexcept { return network_; }
+  [[nodiscard]] const Network& network() const noexcept { return network_; }
+  [[nodiscard]] Growth& growth() noexcept { return growth_; }
+  [[nodiscard]] const Growth& growth() const noexcept { return growth_; }
+  [[nodiscard]] const Params& params() const noexcept { return params_; }
+  /// u_max per dimension.
+  [[nodiscard]] const ActionVector& uMax() const noexcept { return uMax_; }
+  /// n(t), u(t), s(t) and the evaluation of the last act() (trial-local).
+  [[nodiscard]] const ActionVector& noise() const noexcept { return noise_; }
+  [[nodiscard]] const ActionVector& action() const noexcept { return action_; }
+  [[nodiscard]] const StateVector& state() const noexcept { return state_; }
+  [[nodiscard]] const Workspace& workspace() const noexcept { return ws_; }
+
+ private:
+  static Params checked(const Params& p, Index actionDim) {
+    ProblemList problems("GullapalliActor::Params");
+    p.validate(problems, actionDim);
+    problems.throwIfAny();
+    return p;
+  }
+
+  Network network_;
+  Growth growth_;
+  Params params_;
+  Workspace ws_;
+  Workspace scratch_;
+  StateVector state_;
+  ActionVector uMax_;
+  ActionVector noise_;
+  ActionVector action_;
+};
+
+}  // namespace aegsbfn
