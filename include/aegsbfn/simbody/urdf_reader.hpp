@@ -72,6 +72,15 @@ struct ElementError {
   std::string message;
 };
 
+/// A number as written in messages: up to 10 significant digits, so that
+/// -0.3 reads "-0.3" (concat prints 17).
+inline std::string num(double v) {
+  std::ostringstream out;
+  out.precision(10);
+  out << v;
+  return out.str();
+}
+
 template <class... Parts>
 [[noreturn]] void fail(Parts&&... parts) {
   throw ElementError{concat(std::forward<Parts>(parts)...)};
@@ -133,7 +142,8 @@ inline Eigen::Vector3d vectorAttribute(SimTK::Xml::Element& elt, const char* nam
 inline SimTK::Xml::Element optionalChild(SimTK::Xml::Element& parent, const char* tag) {
   SimTK::Array_<SimTK::Xml::Element> all = parent.getAllElements(tag);
   if (all.size() > 1)
-    fail("<", parent.getElementTag(), "> has ", all.size(), " <", tag, "> elements, expected at most one");
+    fail("<", parent.getElementTag(), "> has ", all.size(), " <", tag,
+         "> elements, expected at most one");
   return all.empty() ? SimTK::Xml::Element() : all[0];
 }
 
@@ -158,7 +168,7 @@ inline Inertial parseInertial(SimTK::Xml::Element& elt) {
   in.origin = parseOrigin(elt);
   SimTK::Xml::Element mass = requiredChild(elt, "mass");
   in.mass = numberAttribute(mass, "value");
-  if (!(in.mass > 0.0)) fail("mass must be finite and > 0, got ", in.mass);
+  if (!(in.mass > 0.0)) fail("mass must be finite and > 0, got ", num(in.mass));
   SimTK::Xml::Element inertia = requiredChild(elt, "inertia");
   const double ixx = numberAttribute(inertia, "ixx"), ixy = numberAttribute(inertia, "ixy"),
                ixz = numberAttribute(inertia, "ixz"), iyy = numberAttribute(inertia, "iyy"),
@@ -167,19 +177,20 @@ inline Inertial parseInertial(SimTK::Xml::Element& elt) {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(in.inertia, Eigen::EigenvaluesOnly);
   const Eigen::Vector3d p = eig.eigenvalues();  // ascending
   if (!(p(0) > 0.0))
-    fail("inertia (ixx ", ixx, ", iyy ", iyy, ", izz ", izz, ", ixy ", ixy, ", ixz ", ixz,
-         ", iyz ", iyz, ") is not positive definite: smallest principal moment ", p(0));
+    fail("inertia (ixx ", num(ixx), ", iyy ", num(iyy), ", izz ", num(izz), ", ixy ", num(ixy),
+         ", ixz ", num(ixz), ", iyz ", num(iyz),
+         ") is not positive definite: smallest principal moment ", num(p(0)));
   if (p(0) + p(1) < p(2) * (1.0 - 1e-9))
-    fail("inertia violates the triangle inequality: principal moments ", p(0), ", ", p(1), ", ",
-         p(2), " (the two smaller must add up to at least the largest)");
+    fail("inertia violates the triangle inequality: principal moments ", num(p(0)), ", ", num(p(1)),
+         ", ", num(p(2)), " (the two smaller must add up to at least the largest)");
   return in;
 }
 
 inline CollisionShape parseCollision(SimTK::Xml::Element& elt) {
   CollisionShape shape;
   shape.name = elt.getOptionalAttributeValue("name", "");
-  const std::string label = shape.name.empty() ? std::string("<collision>")
-                                               : concat("<collision> '", shape.name, "'");
+  const std::string label =
+      shape.name.empty() ? std::string("<collision>") : concat("<collision> '", shape.name, "'");
   try {
     shape.origin = parseOrigin(elt);
     SimTK::Xml::Element geometry = requiredChild(elt, "geometry");
@@ -191,14 +202,14 @@ inline CollisionShape parseCollision(SimTK::Xml::Element& elt) {
     if (tag == "sphere") {
       shape.type = CollisionShape::Type::Sphere;
       shape.radius = numberAttribute(kind, "radius");
-      if (!(shape.radius > 0.0)) fail("sphere radius must be > 0, got ", shape.radius);
+      if (!(shape.radius > 0.0)) fail("sphere radius must be > 0, got ", num(shape.radius));
     } else if (tag == "box") {
       shape.type = CollisionShape::Type::Box;
       if (!kind.hasAttribute("size")) fail("<box> is missing the required attribute 'size'");
       shape.size = vectorAttribute(kind, "size", Eigen::Vector3d::Zero());
       if (!(shape.size.minCoeff() > 0.0))
-        fail("box sizes must be > 0, got ", shape.size.x(), " ", shape.size.y(), " ",
-             shape.size.z());
+        fail("box sizes must be > 0, got ", num(shape.size.x()), " ", num(shape.size.y()), " ",
+             num(shape.size.z()));
     } else {
       fail("collision geometry <", tag, "> is not supported (only <sphere> and <box>)");
     }
@@ -232,13 +243,15 @@ inline Joint parseJoint(SimTK::Xml::Element& elt) {
              type == "planar") {
     fail("joint type '", type, "' is not supported (this reader handles 'revolute' and 'fixed')");
   } else {
-    fail("unknown joint type '", type, "' (URDF types are revolute, continuous, prismatic, fixed, floating, planar)");
+    fail("unknown joint type '", type,
+         "' (URDF types are revolute, continuous, prismatic, fixed, floating, planar)");
   }
   SimTK::Xml::Element parent = requiredChild(elt, "parent");
   joint.parent = attribute(parent, "link");
   SimTK::Xml::Element child = requiredChild(elt, "child");
   joint.child = attribute(child, "link");
-  if (joint.parent.empty() || joint.child.empty()) fail("parent and child link names must not be empty");
+  if (joint.parent.empty() || joint.child.empty())
+    fail("parent and child link names must not be empty");
   joint.origin = parseOrigin(elt);
   if (optionalChild(elt, "mimic").isValid()) fail("<mimic> is not supported");
   if (joint.type == Joint::Type::Revolute) {
@@ -249,8 +262,8 @@ inline Joint parseJoint(SimTK::Xml::Element& elt) {
     }
     const double norm = joint.axis.norm();
     if (!(norm > 1e-12))
-      fail("axis must be non-zero, got ", joint.axis.x(), " ", joint.axis.y(), " ",
-           joint.axis.z());
+      fail("axis must be non-zero, got ", num(joint.axis.x()), " ", num(joint.axis.y()), " ",
+           num(joint.axis.z()));
     joint.axis /= norm;
     SimTK::Xml::Element limit = optionalChild(elt, "limit");
     if (!limit.isValid()) fail("a revolute joint needs a <limit> element");
@@ -259,10 +272,11 @@ inline Joint parseJoint(SimTK::Xml::Element& elt) {
     joint.limits.effort = numberAttribute(limit, "effort");
     joint.limits.velocity = numberAttribute(limit, "velocity");
     if (joint.limits.lower > joint.limits.upper)
-      fail("limit lower ", joint.limits.lower, " > upper ", joint.limits.upper);
-    if (joint.limits.effort < 0.0) fail("limit effort must be >= 0, got ", joint.limits.effort);
+      fail("limit lower ", num(joint.limits.lower), " > upper ", num(joint.limits.upper));
+    if (joint.limits.effort < 0.0)
+      fail("limit effort must be >= 0, got ", num(joint.limits.effort));
     if (joint.limits.velocity < 0.0)
-      fail("limit velocity must be >= 0, got ", joint.limits.velocity);
+      fail("limit velocity must be >= 0, got ", num(joint.limits.velocity));
   }
   return joint;
 }
@@ -290,7 +304,8 @@ inline void checkTree(const RobotModel& model, std::vector<std::string>& problem
   bool dangling = false;
   for (const Joint& j : model.joints) {
     if (linkIndex.find(j.parent) == linkIndex.end()) {
-      problems.push_back(concat("joint '", j.name, "': parent link '", j.parent, "' does not exist"));
+      problems.push_back(
+          concat("joint '", j.name, "': parent link '", j.parent, "' does not exist"));
       dangling = true;
     }
     if (linkIndex.find(j.child) == linkIndex.end()) {
@@ -298,8 +313,8 @@ inline void checkTree(const RobotModel& model, std::vector<std::string>& problem
       dangling = true;
     }
     if (j.parent == j.child)
-      problems.push_back(concat("joint '", j.name, "': link '", j.child,
-                                "' is its own parent (a cycle)"));
+      problems.push_back(
+          concat("joint '", j.name, "': link '", j.child, "' is its own parent (a cycle)"));
     const auto [it, inserted] = parentOf.emplace(j.child, &j);
     if (!inserted)
       problems.push_back(concat("link '", j.child, "': child of two joints, '", it->second->name,
@@ -346,17 +361,21 @@ inline void checkTree(const RobotModel& model, std::vector<std::string>& problem
     if (l.inertial) continue;
     const auto it = parentOf.find(l.name);
     if (it == parentOf.end()) {
-      problems.push_back(concat("link '", l.name, "': missing <inertial>; the root link needs mass"));
+      problems.push_back(
+          concat("link '", l.name, "': missing <inertial>; the root link needs mass"));
       continue;
     }
     if (it->second->type != Joint::Type::Fixed)
-      problems.push_back(concat("link '", l.name, "': missing <inertial>; only a link attached by a "
+      problems.push_back(concat("link '", l.name,
+                                "': missing <inertial>; only a link attached by a "
                                 "fixed joint may be a massless frame, but joint '",
                                 it->second->name, "' is revolute"));
     for (const Joint& j : model.joints)
       if (j.parent == l.name && j.type == Joint::Type::Revolute)
-        problems.push_back(concat("link '", l.name, "': missing <inertial>, but it is the parent of "
-                                  "revolute joint '", j.name, "'"));
+        problems.push_back(concat("link '", l.name,
+                                  "': missing <inertial>, but it is the parent of "
+                                  "revolute joint '",
+                                  j.name, "'"));
   }
 }
 

@@ -1,0 +1,7 @@
+<?xml version="1.0"?>
+<!-- Malformed on purpose: link 'shin' has no inertial but is moved by revolute joint 'knee' (tests/simbody/test_urdf_reader.cpp). -->
+<robot name="fixture">
+  <link name="base"><inertial><mass value="1.0"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <link name="shin"/>
+  <joint name="knee" type="revolute"><parent link="base"/><child link="shin"/><axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="3" velocity="5"/></joint>
+</robot>

@@ -1,0 +1,9 @@
+# Tests of the Simbody bridge (aegsbfn::simbody). Built only when Simbody was
+# found. To add your own tests, append one aegsbfn_add_test() line per file
+# group below; keep this file a plain list.
+if(NOT TARGET aegsbfn::simbody)
+  return()
+endif()
+
+aegsbfn_add_test(test_urdf SOURCES test_urdf_reader.cpp test_urdf_hoap1.cpp
+                 LIBS aegsbfn::simbody LABELS unit simbody)
