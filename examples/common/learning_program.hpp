@@ -1,0 +1,451 @@
+// examples/common/learning_program.hpp - the front end every learning
+// program of the project shares: one command line, one YAML config, one set
+// of run outputs, generic over the task and the agent.
+//
+// A program describes itself with a Setup type:
+//   struct Setup {
+//     using TaskType = ...;                    // an aegsbfn::Task
+//     using Noise = ...;                       // a NoisePolicy
+//     static constexpr int StateDim = ..., ActionDim = ...;
+//     static constexpr const char* program = "aegsbfn-x", *summary = "...";
+//     AgentConfig agent;                       // defaults for this task
+//     RunConfig run;                           // default trials, eval episodes
+//     void declare(ParameterTable&);           // its task.* and noise.* keys
+//     TaskType makeTask() const;               // validates the task params
+//     Noise makeNoise(double dt) const;        // validates the noise params
+//     // optional: void addFlags(CLI::App&);   // extra flags (e.g. --replay)
+//   };
+// and main() is `return runLearningProgram<Setup>(argc, argv);`.
+//
+// Flags: --seed, --trials, --growth ae|a|none, --config FILE.yaml, --out DIR,
+// --progress, --eval N, --help (which lists every config key with its
+// current default). Flags override the config file. Everything (flags, the
+// config file, the task's, the agent's and the noise's parameters) is
+// validated before --out is created; a bad flag or config exits with status
+// 2 and a message, an error during the run with status 1.
+//
+// Outputs in --out: config.yaml (the resolved parameters: rerunning with
+// `--config config.yaml` repeats the run), monitor.csv (one row per trial),
+// summary.json (at the end; see writeSummary below for the fields).
+// Seeds: the agent's stream is RandomStream(seed); trial k starts from
+// train()'s reset stream for (seed, k); greedy evaluation episode k from
+// RandomStream(seed, kEvalStream).split(k), so evaluation never replays a
+// training start.
+//
+// Thread safety: runs on the main thread.
+#pragma once
+
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <Eigen/Core>
+
+#include "aegsbfn/growth/a_gsbfn.hpp"
+#include "aegsbfn/growth/ae_gsbfn.hpp"
+#include "aegsbfn/growth/no_growth.hpp"
+#include "aegsbfn/learning/actor_critic.hpp"
+#include "aegsbfn/learning/train.hpp"
+#include "common/parameter_table.hpp"
+#include "common/progress_display.hpp"
+#include "common/run_outputs.hpp"
+
+namespace aegsbfn::examples {
+
+/// Stream id of the greedy-evaluation resets ("eval").
+inline constexpr std::uint64_t kEvalStream = 0x6576616C;
+
+/// Bad flags or config: exit status 2, nothing written.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// The learner's parameters, as the config's agent.* keys.
+struct AgentConfig {
+  double gamma = 0.9;   ///< discount per step (eq. 2)
+  double alpha = 0.1;   ///< actor rate (eq. 4)
+  double beta = 0.02;   ///< critic rate (eq. 5)
+  double lambda = 0.6;  ///< trace decay (eq. 6)
+  double dt = 0.01;     ///< control period, s (eq. 7); the task's step
+  std::vector<double> uMax{1.0};          ///< action bound per dimension (eq. 1)
+  std::vector<double> actorShape{1.0};    ///< diagonal of the actor's M (eq. 9)
+  std::vector<double> criticShape{1.0};   ///< diagonal of the critic's M (eq. 9)
+  double deltaMax = 0.5;  ///< eq. 10
+  double aMin = 0.4;      ///< eq. 10
+  double tAdd = 1.0;      ///< eq. 11, s
+  double eta = 0.9;       ///< eq. 13
+  double xiMax = 5.0;     ///< eq. 12
+  double tErase = 3.0;    ///< eq. 12, s
+  std::int64_t maxUnits = 5000;
+  std::vector<double> gridLower{0.0};   ///< --growth none: fixed grid of units
+  std::vector<double> gridUpper{1.0};
+  std::vector<double> gridCounts{5.0};
+
+  void declare(ParameterTable& t) {
+    t.add("agent.gamma", &gamma, "discount factor per control step (eq. 2)");
+    t.add("agent.alpha", &alpha, "actor learning rate (eq. 4)");
+    t.add("agent.beta", &beta, "critic learning rate (eq. 5)");
+    t.add("agent.lambda", &lambda, "eligibility-trace decay (eq. 6)");
+    t.add("agent.dt", &dt, "control period in s; must equal the task's step (eq. 7)");
+    t.add("agent.u_max", &uMax, "action bound u_max per action dimension, or one for all (eq. 1)");
+    t.add("agent.actor_shape", &actorShape, "diagonal of the actor's shape matrix M (eq. 9)");
+    t.add("agent.critic_shape", &criticShape, "diagonal of the critic's shape matrix M (eq. 9)");
+    t.add("agent.delta_max", &deltaMax, "allocation: |h(t)| threshold delta_max (eq. 10)");
+    t.add("agent.a_min", &aMin, "allocation: activation threshold a_min (eq. 10)");
+    t.add("agent.t_add", &tAdd, "AE: no allocation for T_add s after an elimination (eq. 11)");
+    t.add("agent.eta", &eta, "AE: decay eta of the activation trace xi (eq. 13)");
+    t.add("agent.xi_max", &xiMax, "AE: activation-trace threshold xi_max (eq. 12)");
+    t.add("agent.t_erase", &tErase, "AE: minimum unit age T_erase in s before elimination (eq. 12)");
+    t.add("agent.max_units", &maxUnits, "cap on the units of each network");
+    t.add("agent.grid_lower", &gridLower, "--growth none: lower corner of the fixed grid of units");
+    t.add("agent.grid_upper", &gridUpper, "--growth none: upper corner of the fixed grid of units");
+    t.add("agent.grid_counts", &gridCounts, "--growth none: grid points per state dimension");
+  }
+
+  [[nodiscard]] ActorCriticParams learnerParams() const {
+    ActorCriticParams p;
+    p.gamma = gamma;
+    p.alpha = alpha;
+    p.beta = beta;
+    p.lambda = lambda;
+    p.dt = dt;
+    p.uMax = uMax;
+    return p;
+  }
+  [[nodiscard]] AllocationCriterion allocation() const { return {deltaMax, aMin}; }
+};
+
+/// The run's settings, as the config's run.* keys (and the flags).
+struct RunConfig {
+  std::uint64_t seed = 1;
+  std::int64_t trials = 100;
+  std::string growth = "ae";
+  std::int64_t evalEpisodes = 10;
+
+  void declare(ParameterTable& t) {
+    t.add("run.seed", &seed, "root seed of every random stream (--seed)");
+    t.add("run.trials", &trials, "learning trials (--trials)");
+    t.add("run.growth", &growth, "growth policy of both networks (--growth)", {"ae", "a", "none"});
+    t.add("run.eval", &evalEpisodes, "greedy evaluation episodes after learning (--eval)");
+  }
+};
+
+template <class Setup, class AG, class CG>
+using AgentFor =
+    ActorCritic<Setup::StateDim, Setup::ActionDim, AG, CG, typename Setup::Noise, double>;
+
+namespace detail {
+
+inline Eigen::VectorXd toVector(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), Eigen::Index(v.size()));
+}
+
+template <class Net>
+Net makeNetwork(const std::vector<double>& shape, const AgentConfig& c, const char* which) {
+  try {
+    typename Net::Params p;
+    p.maxUnits = c.maxUnits;
+    p.initialCapacity = std::min<Index>(256, c.maxUnits > 0 ? c.maxUnits : 1);
+    return Net(Net::Shape::diagonal(toVector(shape)), Net::OutDimAtCompileTime, p);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("agent.") + which + "_shape: " + e.what());
+  }
+}
+
+template <class Growth>
+Growth makeGrowth(const AgentConfig& c) {
+  if constexpr (std::is_same_v<Growth, AeGsbfnGrowth>) {
+    AeGsbfnGrowth::Params p;
+    p.allocation = c.allocation();
+    p.tAdd = c.tAdd;
+    p.eta = c.eta;
+    p.xiMax = c.xiMax;
+    p.tErase = c.tErase;
+    p.dt = c.dt;
+    return AeGsbfnGrowth(p);
+  } else if constexpr (std::is_same_v<Growth, AGsbfnGrowth>) {
+    AGsbfnGrowth::Params p;
+    p.allocation = c.allocation();
+    return AGsbfnGrowth(p);
+  } else {
+    return Growth{};
+  }
+}
+
+template <class Net>
+void placeFixedGrid(Net& net, const AgentConfig& c) {
+  std::vector<Index> counts;
+  for (double v : c.gridCounts) {
+    if (!(v >= 1.0 && v == std::floor(v)))
+      throw UsageError("agent.grid_counts: every entry must be a whole number >= 1, got " +
+                       std::to_string(v));
+    counts.push_back(Index(v));
+  }
+  try {
+    const Eigen::VectorXd lower = toVector(c.gridLower), upper = toVector(c.gridUpper);
+    placeGrid(net, Eigen::Ref<const Eigen::VectorXd>(lower), Eigen::Ref<const Eigen::VectorXd>(upper), counts);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("agent.grid_*: ") + e.what());
+  }
+}
+
+}  // namespace detail
+
+/// Builds the agent; every parameter problem becomes a UsageError.
+template <class Setup, class AG, class CG>
+AgentFor<Setup, AG, CG> makeAgent(const Setup& setup, const AgentConfig& c, std::uint64_t seed) {
+  using Agent = AgentFor<Setup, AG, CG>;
+  auto actorNet = detail::makeNetwork<typename Agent::ActorNetwork>(c.actorShape, c, "actor");
+  auto criticNet = detail::makeNetwork<typename Agent::CriticNetwork>(c.criticShape, c, "critic");
+  if constexpr (std::is_same_v<AG, NoGrowth>) {
+    detail::placeFixedGrid(actorNet, c);
+    detail::placeFixedGrid(criticNet, c);
+  }
+  try {
+    return Agent(c.learnerParams(), std::move(actorNet), std::move(criticNet),
+                 detail::makeGrowth<AG>(c), detail::makeGrowth<CG>(c), setup.makeNoise(c.dt),
+                 RandomStream(seed));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("agent/noise parameters: ") + e.what());
+  }
+}
+
+/// Greedy-evaluation statistics.
+struct EvalResult {
+  std::int64_t episodes = 0;
+  double meanReturn = std::nan("");
+  double stdReturn = std::nan("");
+  std::int64_t successes = 0;
+};
+
+/// Runs n greedy episodes (no noise, no learning) from the evaluation stream.
+template <class Agent, class T>
+EvalResult evaluateGreedy(Agent& agent, T& task, std::int64_t n, std::uint64_t seed) {
+  EvalResult r;
+  r.episodes = n;
+  if (n <= 0) return r;
+  const RandomStream root(seed, kEvalStream);
+  std::vector<double> returns;
+  for (std::int64_t k = 0; k < n; ++k) {
+    RandomStream rng = root.split(std::uint64_t(k));
+    typename T::State s = task.reset(rng);
+    double total = 0.0;
+    for (;;) {
+      const typename T::Action a(agent.greedyAction(s).template cast<typename T::Action::Scalar>());
+      const auto tr = task.step(a);
+      total += tr.reward;
+      if (tr.terminal || tr.truncated || !tr.next.allFinite()) break;
+      s = tr.next;
+    }
+    returns.push_back(total);
+    if constexpr (requires { bool(task.success()); }) r.successes += task.success() ? 1 : 0;
+  }
+  double mean = 0.0;
+  for (double v : returns) mean += v;
+  mean /= double(n);
+  double var = 0.0;
+  for (double v : returns) var += (v - mean) * (v - mean);
+  r.meanReturn = mean;
+  r.stdReturn = std::sqrt(var / double(n));
+  return r;
+}
+
+namespace detail {
+
+template <class Setup, class AG, class CG>
+int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
+            const std::optional<std::string>& outDir, bool progress) {
+  using Agent = AgentFor<Setup, AG, CG>;
+  // Validation: everything is built before anything is written.
+  typename Setup::TaskType task = [&] {
+    try {
+      return setup.makeTask();
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("task parameters: ") + e.what());
+    }
+  }();
+  Agent agent = makeAgent<Setup, AG, CG>(setup, setup.agent, run.seed);
+  if (run.trials < 0) throw UsageError("run.trials must be >= 0, got " + std::to_string(run.trials));
+  if (run.evalEpisodes < 0)
+    throw UsageError("run.eval must be >= 0, got " + std::to_string(run.evalEpisodes));
+  std::filesystem::path out;
+  if (outDir) {
+    out = *outDir;
+    std::error_code ec;
+    if (std::filesystem::exists(out, ec) && !std::filesystem::is_directory(out, ec))
+      throw UsageError("--out " + out.string() + " exists and is not a folder");
+    for (const char* f : {"monitor.csv", "summary.json", "config.yaml"})
+      if (std::filesystem::exists(out / f, ec))
+        throw UsageError("--out " + out.string() + " already holds a run (" + f +
+                         "); choose a new folder");
+  }
+
+  const std::string taskName = [&] {
+    if constexpr (requires { task.name(); })
+      return std::string(task.name());
+    else
+      return std::string(Setup::program);
+  }();
+
+  // Outputs.
+  std::optional<MonitorFile> monitor;
+  if (outDir) {
+    std::filesystem::create_directories(out);
+    writeTextAtomically(out / "config.yaml", table.toYaml());
+    monitor.emplace(out / "monitor.csv", taskName);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+
+  ProgressDisplay display(std::int64_t(agent.counters().trials), run.trials, progress);
+  std::optional<std::uint64_t> firstSuccess;
+  std::int64_t successes = 0;
+  auto onTrial = [&](const TrialStats& s) {
+    const bool ok = s.success.value_or(false);
+    if (ok) {
+      ++successes;
+      if (!firstSuccess) firstSuccess = s.trial + 1;
+    }
+    if (monitor) {
+      MonitorLine row;
+      row.r = s.trialReturn;
+      row.l = s.length;
+      row.t = monitor->elapsed();
+      row.trial = s.trial + 1;
+      row.success = ok;
+      row.actorUnits = s.actorUnits;
+      row.criticUnits = s.criticUnits;
+      row.allocations = s.allocations;
+      row.eliminations = s.eliminations;
+      monitor->write(row);
+    }
+    display.update(std::int64_t(s.trial), s.trialReturn, ok, s.actorUnits, s.criticUnits,
+                   elapsed());
+  };
+  TrainOptions options;
+  options.trials = run.trials;
+  options.seed = run.seed;
+  train(agent, task, options, onTrial);
+  const EvalResult eval = evaluateGreedy(agent, task, run.evalEpisodes, run.seed);
+  const double wall = elapsed();
+
+  JsonObject summary;
+  summary.add("program", Setup::program)
+      .add("task", taskName)
+      .add("growth", run.growth)
+      .add("seed", static_cast<unsigned long long>(run.seed))
+      .add("trials", static_cast<long long>(agent.counters().trials))
+      .add("steps", static_cast<unsigned long long>(agent.counters().steps))
+      .add("first_success_trial",
+           firstSuccess ? std::optional<unsigned long long>(*firstSuccess) : std::nullopt)
+      .add("successes", static_cast<long long>(successes))
+      .add("eval_episodes", static_cast<long long>(eval.episodes))
+      .add("eval_mean_return", eval.meanReturn)
+      .add("eval_std_return", eval.stdReturn)
+      .add("eval_successes", static_cast<long long>(eval.successes))
+      .add("actor_units", static_cast<long long>(agent.actorNetwork().units()))
+      .add("critic_units", static_cast<long long>(agent.criticNetwork().units()))
+      .add("actor_allocations",
+           static_cast<unsigned long long>(agent.actorGrowth().counters().allocations))
+      .add("actor_eliminations",
+           static_cast<unsigned long long>(agent.actorGrowth().counters().eliminations))
+      .add("critic_allocations",
+           static_cast<unsigned long long>(agent.criticGrowth().counters().allocations))
+      .add("critic_eliminations",
+           static_cast<unsigned long long>(agent.criticGrowth().counters().eliminations))
+      .add("skipped_updates", static_cast<unsigned long long>(agent.counters().skippedUpdates))
+      .add("wall_seconds", wall);
+  if (outDir) writeTextAtomically(out / "summary.json", summary.text());
+  std::cout << summary.text();
+  return 0;
+}
+
+}  // namespace detail
+
+/// Parses the command line and the config, validates, trains, evaluates and
+/// writes the outputs. Returns the process exit status (0, 1 run error, 2 usage).
+template <class Setup>
+int runLearningProgram(int argc, char** argv, Setup setup = {}) {
+  try {
+    ParameterTable table;
+    RunConfig& run = setup.run;
+    run.declare(table);
+    setup.agent.declare(table);
+    setup.declare(table);
+
+    CLI::App app(Setup::summary, Setup::program);
+    std::optional<std::uint64_t> seed;
+    std::optional<std::int64_t> trials, evalEpisodes;
+    std::optional<std::string> growth, configPath, outDir;
+    bool progress = false;
+    app.add_option("--seed", seed, "root seed of every random stream (run.seed)");
+    app.add_option("--trials", trials, "number of learning trials (run.trials)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--growth", growth,
+                   "growth policy of both networks (run.growth): ae = AE-GSBFN (allocation and "
+                   "elimination), a = A-GSBFN (allocation only), none = a fixed grid of units")
+        ->check(CLI::IsMember({"ae", "a", "none"}));
+    app.add_option("--config", configPath,
+                   "YAML file setting any of the parameters listed below; unknown keys and bad "
+                   "values are errors; flags override it")
+        ->check(CLI::ExistingFile);
+    app.add_option("--out", outDir,
+                   "folder for config.yaml, monitor.csv and summary.json (created; must not "
+                   "hold an earlier run); without it nothing is written but the summary on stdout");
+    app.add_flag("--progress", progress,
+                 "show trial, return, success rate, units, trials/s and ETA on stderr (one live "
+                 "line on a terminal, plain lines otherwise)");
+    app.add_option("--eval", evalEpisodes,
+                   "greedy evaluation episodes after learning (run.eval), from their own seeds")
+        ->check(CLI::NonNegativeNumber);
+    if constexpr (requires { setup.addFlags(app); }) setup.addFlags(app);
+    app.footer("Config keys (YAML sections agent, run, task, noise) with their defaults:\n" +
+               table.describe());
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      return app.exit(e) == 0 ? 0 : 2;
+    }
+
+    if (configPath) {
+      try {
+        table.load(*configPath);
+      } catch (const std::runtime_error& e) {
+        throw UsageError(e.what());
+      }
+    }
+    if (seed) run.seed = *seed;
+    if (trials) run.trials = *trials;
+    if (growth) run.growth = *growth;
+    if (evalEpisodes) run.evalEpisodes = *evalEpisodes;
+    if (run.growth != "ae" && run.growth != "a" && run.growth != "none")
+      throw UsageError("run.growth must be ae, a or none, got " + run.growth);
+
+    if (run.growth == "ae")
+      return detail::runWith<Setup, AeGsbfnGrowth, AeGsbfnGrowth>(setup, table, run, outDir,
+                                                                  progress);
+    if (run.growth == "a")
+      return detail::runWith<Setup, AGsbfnGrowth, AGsbfnGrowth>(setup, table, run, outDir,
+                                                                progress);
+    return detail::runWith<Setup, NoGrowth, NoGrowth>(setup, table, run, outDir, progress);
+  } catch (const UsageError& e) {
+    std::cerr << Setup::program << ": " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << Setup::program << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace aegsbfn::examples
