@@ -42,6 +42,7 @@ class AGsbfnGrowth {
   template <class Net, class Derived>
   GrowthEvent afterStep(Net& net, const Eigen::MatrixBase<Derived>& state,
                         const typename Net::Workspace& ws, typename Net::ScalarType h) {
+    AEGSBFN_ASSERT(ws.generation() == net.generation(), "AGsbfnGrowth: stale workspace");
     GrowthEvent event;
     if (!params_.allocation.wantsUnit(ws.units(), ws.maxLogActivation(), h)) return event;
     if (const auto index = net.addUnit(state)) {

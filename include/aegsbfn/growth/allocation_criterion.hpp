@@ -3,7 +3,7 @@
 //   allocate a unit at s(t) when |h(t)| > delta_max and max_i a_i(s(t)) < a_min.
 // The activation test is done in the log domain, max_i log a_i < log a_min,
 // so an underflowing a_i (log a ~ -800) can never cause a spurious decision.
-// An empty network always wants its first unit.
+// An empty network always wants its first unit (unless h is non-finite).
 #pragma once
 
 #include <cmath>
@@ -25,9 +25,12 @@ struct AllocationCriterion {
 
   /// @param units number of units in the network.
   /// @param maxLogActivation max_i log a_i(s(t)) from the workspace.
-  /// @param h the TD signal of the step (a NaN never allocates).
+  /// @param h the TD signal of the step. A non-finite h (NaN or Inf) never
+  ///        allocates, not even the first unit: such a step is skipped by the
+  ///        learner (RELIABILITY L5) and must not change the network either.
   template <class Scalar>
   [[nodiscard]] bool wantsUnit(Index units, Scalar maxLogActivation, Scalar h) const noexcept {
+    if (!std::isfinite(double(h))) return false;
     if (units == 0) return true;
     return std::abs(double(h)) > deltaMax && double(maxLogActivation) < std::log(aMin);
   }

@@ -5,6 +5,7 @@
 // fixed basis to compare growing networks against.
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include <Eigen/Core>
@@ -47,7 +48,11 @@ Index placeGrid(GaussianSoftmaxNetwork<StateDim, OutDim, Scalar>& net,
                          ", ", upper.size(), " and ", counts.size());
   double total = 1.0;
   for (Index k = 0; k < n; ++k) {
-    if (counts[k] < 1) throwInvalidArgument("placeGrid", "count ", k, " must be >= 1");
+    if (counts[k] < 1)
+      throwInvalidArgument("placeGrid", "counts[", k, "] must be >= 1, got ", counts[k]);
+    if (!(std::isfinite(lower(k)) && std::isfinite(upper(k))))
+      throwInvalidArgument("placeGrid", "bounds must be finite, got lower[", k, "] = ", lower(k),
+                           " and upper[", k, "] = ", upper(k));
     if (!(lower(k) <= upper(k)))
       throwInvalidArgument("placeGrid", "lower[", k, "] = ", lower(k), " exceeds upper[", k,
                            "] = ", upper(k));

@@ -184,7 +184,7 @@ class GaussianSoftmaxNetwork {
   /// @return its index, or nullopt (counted) when the network is at maxUnits.
   template <class Derived>
   std::optional<Index> addUnit(const Eigen::MatrixBase<Derived>& c) {
-    checkState(c, "addUnit");
+    checkState(c, "GaussianSoftmaxNetwork::addUnit");
     if (units_ >= params_.maxUnits) {
       ++refused_;
       return std::nullopt;
@@ -192,8 +192,9 @@ class GaussianSoftmaxNetwork {
     if (units_ == capacity()) reallocate(std::min(std::max<Index>(2 * capacity(), 8), params_.maxUnits));
     const Index i = units_++;
     centres_.col(i) = c.template cast<Scalar>();
-    auto scaled = scaledCentres_.col(i);
+    StateVector scaled(stateDim());
     shape_.apply(centres_.col(i), scaled);
+    scaledCentres_.row(i) = scaled.transpose();
     weights_.row(i).setZero();
     eligibility_.row(i).setZero();
     activationTrace_(i) = Scalar(0);
@@ -209,7 +210,7 @@ class GaussianSoftmaxNetwork {
     const Index last = units_ - 1;
     if (i != last) {
       centres_.col(i) = centres_.col(last);
-      scaledCentres_.col(i) = scaledCentres_.col(last);
+      scaledCentres_.row(i) = scaledCentres_.row(last);
       weights_.row(i) = weights_.row(last);
       eligibility_.row(i) = eligibility_.row(last);
       activationTrace_(i) = activationTrace_(last);
@@ -249,7 +250,7 @@ class GaussianSoftmaxNetwork {
   /// @param s the state, StateDim entries; must be finite (throws otherwise).
   template <class Derived>
   void evaluate(const Eigen::MatrixBase<Derived>& s, Workspace& ws) const {
-    checkState(s, "evaluate");
+    checkState(s, "GaussianSoftmaxNetwork::evaluate");
     ws.reserve(units_);
     ws.units_ = units_;
     ws.generation_ = generation_;
@@ -260,17 +261,17 @@ class GaussianSoftmaxNetwork {
       return;
     }
     shape_.apply(s.template cast<Scalar>(), ws.scaledState_);
+    squaredDistances(ws.scaledState_, ws.logActivation_);
     auto logA = ws.logActivation_.head(units_);
-    logA.transpose().noalias() =
-        Scalar(-0.5) *
-        (scaledCentres_.leftCols(units_).colwise() - ws.scaledState_).colwise().squaredNorm();
+    logA *= Scalar(-0.5);
+    const Scalar shift = logA.maxCoeff();
     Index nearest = 0;
-    const Scalar shift = logA.maxCoeff(&nearest);
+    while (nearest + 1 < units_ && logA(nearest) != shift) ++nearest;  // first maximum
     auto basis = ws.basis_.head(units_);
     basis.array() = (logA.array() - shift).exp();
     const Scalar sum = basis.sum();  // >= 1: the nearest unit contributes exp(0)
     ws.activation_.head(units_) = basis * std::exp(shift);
-    basis /= sum;
+    basis *= Scalar(1) / sum;
     ws.maxLogActivation_ = shift;
     ws.nearest_ = nearest;
     ws.output_.noalias() = weights_.topRows(units_).transpose() * basis;
@@ -313,13 +314,44 @@ class GaussianSoftmaxNetwork {
     if (s.size() != stateDim() || s.cols() != 1)
       throwInvalidArgument(where, "expected a state of ", stateDim(), " entries, got ",
                            s.rows(), "x", s.cols());
-    if (!s.allFinite()) throwInvalidArgument(where, "state has a NaN or Inf entry");
+    if (!s.allFinite()) {
+      Index bad = 0;
+      while (std::isfinite(double(s(bad)))) ++bad;
+      throwInvalidArgument(where, "expected a finite state, got ", s(bad), " at entry ", bad);
+    }
+  }
+
+  /// out(i) = || M s - M c_i ||^2 for i < units_, summed over the state
+  /// dimensions in order (the same rounding as a naive loop). Units are taken
+  /// in blocks of one cache line whose partial sums stay in registers while
+  /// the dimensions are swept; the remaining units one by one.
+  void squaredDistances(const StateVector& scaledState, UnitVector& out) const {
+    constexpr Index kBlock = 64 / Index(sizeof(Scalar));
+    using BlockArray = Eigen::Array<Scalar, kBlock, 1>;
+    const Index n = stateDim();
+    Index i = 0;
+    for (; i + kBlock <= units_; i += kBlock) {
+      BlockArray acc =
+          (scaledCentres_.col(0).template segment<kBlock>(i).array() - scaledState(0)).square();
+      for (Index k = 1; k < n; ++k)
+        acc += (scaledCentres_.col(k).template segment<kBlock>(i).array() - scaledState(k))
+                   .square();
+      out.template segment<kBlock>(i) = acc.matrix();
+    }
+    for (; i < units_; ++i) {
+      Scalar acc = Scalar(0);
+      for (Index k = 0; k < n; ++k) {
+        const Scalar d = scaledCentres_(i, k) - scaledState(k);
+        acc += d * d;
+      }
+      out(i) = acc;
+    }
   }
 
   void reallocate(Index newCapacity) {
     const Index n = stateDim();
     centres_.conservativeResize(n, newCapacity);
-    scaledCentres_.conservativeResize(n, newCapacity);
+    scaledCentres_.conservativeResize(newCapacity, n);
     weights_.conservativeResize(newCapacity, outDim());
     eligibility_.conservativeResize(newCapacity, outDim());
     activationTrace_.conservativeResize(newCapacity);
@@ -331,7 +363,9 @@ class GaussianSoftmaxNetwork {
   Dimension<OutDim> outDim_;
   Params params_;
   CentreMatrix centres_;
-  CentreMatrix scaledCentres_;  ///< M c_i, so evaluate() needs only M s
+  /// M c_i, one row per unit slot, so evaluate() needs only M s; stored unit-major
+  /// per state dimension so that the distance kernel vectorizes across units.
+  Eigen::Matrix<Scalar, Eigen::Dynamic, StateDim> scaledCentres_;
   WeightMatrix weights_;
   WeightMatrix eligibility_;
   UnitVector activationTrace_;
