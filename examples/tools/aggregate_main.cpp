@@ -1,0 +1,67 @@
+// aegsbfn-aggregate: the numbers of a repeated experiment from its run
+// folders alone (one folder per method and seed, each holding monitor.csv
+// and, when the run finished, summary.json), e.g. after a Slurm array.
+//
+// Per task and method it reports the number of seeds, how many succeeded,
+// the median/min/max first successful trial, mean +- sd of the actor and
+// critic units at the last trial, and the success rate over the last 100
+// trials (docs/plotting.md). Writes OUT (JSON) and OUT with extension .txt
+// (the same as a table), and prints the table.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "method_summary.hpp"
+#include "run_folder.hpp"
+
+int main(int argc, char** argv) try {
+  using namespace aegsbfn::tools;
+  CLI::App app{
+      "Aggregates the run folders below RUNS_DIR (every folder holding a monitor.csv), grouped "
+      "by task and method (summary.json 'growth', else the parent folder's name)."};
+  std::string runsDir, out;
+  std::size_t window = 100;
+  app.add_option("RUNS_DIR", runsDir, "folder searched recursively for run folders")
+      ->required();
+  app.add_option("--out", out,
+                 "aggregate JSON to write (default RUNS_DIR/aggregate.json); the table goes to "
+                 "the same name with extension .txt");
+  app.add_option("--last", window, "trials at the end of each run for the success rate")
+      ->check(CLI::PositiveNumber)
+      ->default_val(100);
+  CLI11_PARSE(app, argc, argv);
+  if (out.empty()) out = (std::filesystem::path(runsDir) / "aggregate.json").string();
+
+  const auto runs = findRunFolders(runsDir);
+  for (const RunFolder& r : runs) {
+    if (r.hasSummary && r.summaryFirstSuccess != r.firstSuccessTrial())
+      std::cerr << "warning: " << (r.path / "summary.json").string()
+                << ": first_success_trial differs from monitor.csv; using monitor.csv\n";
+    if (r.trial.empty())
+      std::cerr << "note: " << (r.path / "monitor.csv").string() << " has no trial yet\n";
+  }
+  const auto summary = summarizeMethods(runs, window);
+  if (const auto parent = std::filesystem::path(out).parent_path(); !parent.empty())
+    std::filesystem::create_directories(parent);
+  const std::string table = summaryTable(summary);
+  {
+    std::ofstream json(out, std::ios::binary);
+    json << summaryJson(summary);
+    if (!json) throw std::runtime_error(out + ": cannot write");
+  }
+  const std::string tablePath = std::filesystem::path(out).replace_extension(".txt").string();
+  {
+    std::ofstream txt(tablePath, std::ios::binary);
+    txt << table;
+    if (!txt) throw std::runtime_error(tablePath + ": cannot write");
+  }
+  std::cout << runs.size() << " run folders below " << runsDir << "\n\n"
+            << table << "\nwrote " << out << " and " << tablePath << "\n";
+  return 0;
+} catch (const std::exception& e) {
+  std::cerr << "aegsbfn-aggregate: error: " << e.what() << "\n";
+  return 1;
+}

@@ -1,0 +1,4 @@
+task: standup
+growth: a
+seed: 0
+trials: 30

@@ -1,0 +1,4 @@
+task: standup
+growth: a
+seed: 1
+trials: 30

@@ -1,0 +1,4 @@
+task: standup
+growth: a
+seed: 2
+trials: 30

@@ -1,0 +1,4 @@
+task: standup
+growth: ae
+seed: 0
+trials: 30

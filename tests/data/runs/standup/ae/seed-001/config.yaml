@@ -1,0 +1,4 @@
+task: standup
+growth: ae
+seed: 1
+trials: 30

@@ -1,0 +1,4 @@
+task: standup
+growth: ae
+seed: 2
+trials: 30

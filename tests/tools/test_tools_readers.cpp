@@ -1,0 +1,211 @@
+// Readers and aggregation of the tools: the strict JSON and CSV readers, run
+// folders read from the fixture (tests/data/runs, see make_fixture.sh for
+// its design) and the aggregate numbers against values derived by hand from
+// that design.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+
+#include "json_value.hpp"
+#include "method_summary.hpp"
+#include "run_folder.hpp"
+#include "seed_band.hpp"
+#include "tools_test_support.hpp"
+
+using namespace aegsbfn::tools;
+using aegsbfn::test::fixtureRuns;
+using aegsbfn::test::ScratchDir;
+using aegsbfn::test::writeFile;
+using Catch::Matchers::Contains;
+
+TEST_CASE("JsonValue reads strict JSON", "[tools][json]") {
+  const JsonValue v = JsonValue::parse(
+      R"({"a": 1.5e2, "b": [true, false, null], "s": "x\"\u00e9\n", "o": {"k": -0}})", "doc");
+  REQUIRE(v.isObject());
+  CHECK(v.find("a")->number() == 150.0);
+  CHECK(v.find("b")->array().size() == 3);
+  CHECK(v.find("b")->array()[0].boolean());
+  CHECK(v.find("b")->array()[2].isNull());
+  CHECK(v.find("s")->string() == "x\"\xc3\xa9\n");
+  CHECK(v.find("o")->find("k")->number() == 0.0);
+  CHECK(v.find("missing") == nullptr);
+  CHECK(JsonValue::parse(JsonValue::quote("a\"b\\c\n\x01"), "q").string() == "a\"b\\c\n\x01");
+}
+
+TEST_CASE("JsonValue rejects malformed JSON with source, line and column", "[tools][json]") {
+  CHECK_THROWS_WITH(JsonValue::parse("{\"a\": 1,}", "f.json"),
+                    Contains("f.json:1:9") && Contains("a quoted key"));
+  CHECK_THROWS_WITH(JsonValue::parse("{\"a\": 1}\n x", "f.json"),
+                    Contains("f.json:2:2") && Contains("end of the document"));
+  CHECK_THROWS_WITH(JsonValue::parse("{\"a\": NaN}", "f.json"), Contains("f.json:1:7"));
+  CHECK_THROWS_WITH(JsonValue::parse("{\"a\": 01}", "f.json"), Contains("f.json:1:8"));
+  CHECK_THROWS_WITH(JsonValue::parse("{\"a\": 1, \"a\": 2}", "f.json"), Contains("unique keys"));
+  CHECK_THROWS_WITH(JsonValue::parse("[1, 2", "f.json"), Contains("',' or ']'"));
+  CHECK_THROWS_WITH(JsonValue::parse("\"abc", "f.json"), Contains("closing"));
+  CHECK_THROWS_WITH(JsonValue::parse("", "f.json"), Contains("a value"));
+  CHECK_THROWS_WITH(JsonValue::parse("// c\n{}", "f.json"), Contains("f.json:1:1"));
+}
+
+TEST_CASE("CsvTable reads a header, quoted fields and comments; names file and line",
+          "[tools][csv]") {
+  const CsvTable t = CsvTable::parse("#{\"x\": 1}\r\na,b,c\r\n1,\"q, \"\"r\"\"\",3\r\n\r\n4,,6\n",
+                                     "t.csv");
+  REQUIRE(t.comments().size() == 1);
+  CHECK(t.comments()[0].first == "{\"x\": 1}");
+  CHECK(t.rows() == 2);
+  CHECK(t.lineOf(1) == 5);
+  CHECK(t.numbers("a") == std::vector<double>{1, 4});
+  CHECK(t.numbers("c") == std::vector<double>{3, 6});
+  CHECK_THROWS_WITH(t.numbers("b"), Contains("t.csv:3: column 'b'") && Contains("'q, \"r\"'"));
+  CHECK_THROWS_WITH(t.numbers("d"), Contains("t.csv:2") && Contains("'d'"));
+  CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,2\n3\n", "u.csv"),
+                    Contains("u.csv:3: expected 2 fields") && Contains("got 1"));
+  CHECK_THROWS_WITH(CsvTable::parse("a,a\n", "u.csv"), Contains("u.csv:1") && Contains("twice"));
+  CHECK_THROWS_WITH(CsvTable::parse("# only a comment\n", "u.csv"), Contains("no header"));
+  CHECK_THROWS_WITH(CsvTable::parse("a\n\"x\n", "u.csv"), Contains("u.csv:2: unterminated"));
+  CHECK_THROWS_WITH(CsvTable::parse("a\n1e999\n", "u.csv").numbers("a"), Contains("u.csv:2"));
+  CHECK_THROWS_WITH(CsvTable::parse("a\n 1\n", "u.csv").numbers("a"), Contains("u.csv:2"));
+}
+
+TEST_CASE("Statistics helpers: sample sd, median, moving mean, seed bands", "[tools][stats]") {
+  const MeanSd m = meanSd({10, 12, 14});
+  CHECK(m.mean == Approx(12));
+  CHECK(m.sd == Approx(2));
+  CHECK(meanSd({5}).sd == 0.0);
+  CHECK(std::isnan(meanSd({}).mean));
+  CHECK(median({3, 1, 2}) == 2);
+  CHECK(median({4, 1, 3, 2}) == 2.5);
+  CHECK(movingMean({1, 2, 3, 4}, 2) == std::vector<double>{1, 1.5, 2.5, 3.5});
+  CHECK(movingMean({1, 2, 3}, 10) == std::vector<double>{1, 1.5, 2});
+  CHECK_THROWS_AS(movingMean({1}, 0), std::invalid_argument);
+  const SeedBand b = SeedBand::over({1, 2, 3}, {{1, 2, 3}, {3, 4}});
+  CHECK(b.x == std::vector<double>{1, 2});
+  CHECK(b.mean == std::vector<double>{2, 3});
+  CHECK(b.sd[0] == Approx(std::sqrt(2.0)));
+  CHECK(b.truncatedFrom == 3);
+}
+
+TEST_CASE("Run folders of the fixture are found, grouped and read", "[tools][runs]") {
+  const auto runs = findRunFolders(fixtureRuns());
+  REQUIRE(runs.size() == 6);
+  // Sorted AE first, then A, by seed.
+  const char* methods[] = {"ae", "ae", "ae", "a", "a", "a"};
+  for (std::size_t i = 0; i < 6; ++i) {
+    CHECK(runs[i].method == methods[i]);
+    CHECK(runs[i].seed == static_cast<long>(i % 3));
+    CHECK(runs[i].task == "standup");
+    CHECK(runs[i].trial.size() == 30);
+  }
+  // a/seed-001 has no summary.json: method, seed from the folder names,
+  // task from the monitor header; the extra "note" column is ignored.
+  CHECK_FALSE(runs[4].hasSummary);
+  CHECK_FALSE(runs[4].firstSuccessTrial());
+  CHECK(runs[0].firstSuccessTrial() == 11);
+  CHECK(runs[0].summaryFirstSuccess == 11);
+  CHECK(runs[0].evalMeanReturn == Approx(-0.5));
+  CHECK(runs[5].firstSuccessTrial() == 28);
+  CHECK_FALSE(runs[5].trialSucceeded(29));
+  CHECK(runs[5].trialSucceeded(30));
+  CHECK(runs[0].actorUnits.back() == 10);
+  CHECK(runs[0].actorUnits.front() == 1);
+  REQUIRE(runs[0].trajectories.size() == 1);
+  CHECK(runs[0].trajectories[0].filename() == "trajectory-trial-00025.csv");
+  CHECK(runs[3].trajectories.size() == 1);
+  CHECK(runs[4].trajectories.size() == 1);
+}
+
+TEST_CASE("Aggregate numbers equal the values derived by hand from the fixture",
+          "[tools][aggregate]") {
+  const auto summary = summarizeMethods(findRunFolders(fixtureRuns()));
+  REQUIRE(summary.size() == 2);
+  const MethodSummary& ae = summary[0];
+  const MethodSummary& a = summary[1];
+  CHECK(ae.label == "AE-GSBFN");
+  CHECK(a.label == "A-GSBFN");
+
+  // AE: first successes 11, 16, 21; all later trials succeed.
+  CHECK(ae.runs == 3);
+  CHECK(ae.succeeded == 3);
+  CHECK(ae.firstSuccessMedian == 16);
+  CHECK(ae.firstSuccessMin == 11);
+  CHECK(ae.firstSuccessMax == 21);
+  CHECK(ae.actorUnits.mean == Approx(12));  // 10, 12, 14
+  CHECK(ae.actorUnits.sd == Approx(2));
+  CHECK(ae.criticUnits.mean == Approx(12));  // 9, 12, 15
+  CHECK(ae.criticUnits.sd == Approx(3));
+  // Success over the last min(100, 30) trials: 20/30, 15/30, 10/30.
+  CHECK(ae.successRateLast100.mean == Approx(0.5));
+  CHECK(ae.successRateLast100.sd == Approx(1.0 / 6.0));
+  CHECK(ae.evalMeanReturn.mean == Approx(-1.5));  // -0.5, -1.5, -2.5
+
+  // A: seed 0 from 25 on (6 successes), seed 1 never, seed 2 at 28 and 30.
+  CHECK(a.runs == 3);
+  CHECK(a.succeeded == 2);
+  CHECK(a.firstSuccessMedian == 26.5);
+  CHECK(a.firstSuccessMin == 25);
+  CHECK(a.firstSuccessMax == 28);
+  CHECK(a.actorUnits.mean == Approx(23));  // 20, 22, 27
+  CHECK(a.actorUnits.sd == Approx(std::sqrt(13.0)));
+  CHECK(a.criticUnits.mean == Approx(20));  // 18, 20, 22
+  CHECK(a.criticUnits.sd == Approx(2));
+  CHECK(a.successRateLast100.mean == Approx(8.0 / 90.0));
+  CHECK(a.successRateLast100.sd == Approx(std::sqrt(84.0 / 9.0) / 30.0));
+  CHECK(a.evalMeanReturn.n == 2);  // seed 1 has no summary.json
+
+  // A shorter window: AE's last 10 trials all succeed.
+  const auto last10 = summarizeMethods(findRunFolders(fixtureRuns()), 10);
+  CHECK(last10[0].successRateLast100.mean == 1.0);
+  CHECK(last10[1].successRateLast100.mean == Approx((6.0 + 0.0 + 2.0) / 30.0));
+
+  // The JSON rendering parses back to the same numbers.
+  const JsonValue j = JsonValue::parse(summaryJson(summary), "aggregate.json");
+  const auto& methods = j.find("methods")->array();
+  REQUIRE(methods.size() == 2);
+  CHECK(methods[1].find("label")->string() == "A-GSBFN");
+  CHECK(methods[1].find("first_success_trial")->find("median")->number() == 26.5);
+  CHECK(methods[0].find("actor_units_last")->find("sd")->number() == Approx(2));
+  CHECK(methods[0].find("seeds")->array().size() == 3);
+  const std::string table = summaryTable(summary);
+  CHECK_THAT(table, Contains("AE-GSBFN") && Contains("3/3") && Contains("2/3") &&
+                        Contains("26.5 / 25 / 28") && Contains("23.00 +- 3.61"));
+}
+
+TEST_CASE("Malformed run files fail naming the file and line", "[tools][runs]") {
+  ScratchDir dir("malformed");
+  const std::string head =
+      "#{\"t_start\": 0, \"env_id\": \"standup\"}\n"
+      "r,l,t,trial,success,actor_units,critic_units,allocations,eliminations\n"
+      "1,2,3,1,0,1,1,0,0\n";
+  const auto run = dir.path() / "ae" / "seed-000";
+  const std::string monitor = (run / "monitor.csv").string();
+
+  writeFile(run / "monitor.csv", head + "1,2,3,2,0,1\n");
+  CHECK_THROWS_WITH(readRunFolder(run), Contains(monitor + ":4: expected 9 fields"));
+  writeFile(run / "monitor.csv", head + "1,2,3,2,x,1,1,0,0\n");
+  CHECK_THROWS_WITH(readRunFolder(run), Contains(monitor + ":4: column 'success'"));
+  writeFile(run / "monitor.csv", head + "1,2,3,2,2,1,1,0,0\n");
+  CHECK_THROWS_WITH(readRunFolder(run), Contains(monitor + ":4") && Contains("0 or 1"));
+  writeFile(run / "monitor.csv", head + "1,2,3,1,0,1,1,0,0\n");
+  CHECK_THROWS_WITH(readRunFolder(run), Contains(monitor + ":4: column 'trial'"));
+  writeFile(run / "monitor.csv", "#{\"t_start\": 0,\n" + head.substr(head.find('\n') + 1));
+  CHECK_THROWS_WITH(readRunFolder(run), Contains(monitor + ":1:16: expected"));
+  writeFile(run / "monitor.csv", "r,l,success\n1,2,0\n");
+  CHECK_THROWS_WITH(readRunFolder(run), Contains(monitor + ":1") && Contains("'actor_units'"));
+
+  writeFile(run / "monitor.csv", head);
+  writeFile(run / "summary.json", "{\"growth\": \"ae\",\n \"seed\": 1,\n}\n");
+  const std::string summary = (run / "summary.json").string();
+  CHECK_THROWS_WITH(readRunFolder(run), Contains(summary + ":3:1"));
+  writeFile(run / "summary.json", "{\"growth\": 3}");
+  CHECK_THROWS_WITH(readRunFolder(run), Contains(summary) && Contains("'growth'"));
+  writeFile(run / "summary.json", "{\"first_success_trial\": \"12\"}");
+  CHECK_THROWS_WITH(readRunFolder(run), Contains(summary) && Contains("first_success_trial"));
+  writeFile(run / "summary.json", "{\"growth\": \"ae\", \"seed\": 0, \"first_success_trial\": null}");
+  CHECK(readRunFolder(run).method == "ae");
+
+  ScratchDir empty("empty");
+  CHECK_THROWS_WITH(findRunFolders(empty.path()),
+                    Contains(empty.path().string()) && Contains("no run folder"));
+  CHECK_THROWS_WITH(findRunFolders(empty.path() / "missing"), Contains("not a folder"));
+}

@@ -1,0 +1,69 @@
+// tools_test_support.hpp - helpers shared by the tools tests: the fixture
+// path, scratch folders, file writing and running a program.
+#pragma once
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace aegsbfn::test {
+
+inline std::filesystem::path fixtureRuns() {
+  return std::filesystem::path(AEGSBFN_TEST_DATA_DIR) / "runs";
+}
+
+/// A fresh, empty folder under the system temp folder, removed on destruction.
+class ScratchDir {
+ public:
+  explicit ScratchDir(const std::string& name)
+      : path_(std::filesystem::temp_directory_path() /
+              ("aegsbfn-tools-" + name + "-" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  [[nodiscard]] const std::filesystem::path& path() const noexcept { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+inline void writeFile(const std::filesystem::path& p, const std::string& text) {
+  std::filesystem::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+inline std::string readFile(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct RunResult {
+  int exitCode = -1;
+  std::string output;  ///< stdout and stderr together
+};
+
+/// Runs a command line through the shell, capturing its output.
+inline RunResult runCommand(const std::string& command, const std::filesystem::path& scratch) {
+  const auto log = scratch / "command-output.txt";
+  const std::string full = command + " > '" + log.string() + "' 2>&1";
+  const int status = std::system(full.c_str());
+  RunResult r;
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.output = readFile(log);
+  return r;
+}
+
+}  // namespace aegsbfn::test
