@@ -1,7 +1,7 @@
 // aegsbfn-pendulum: AE-GSBFN actor-critic on Gymnasium's Pendulum-v1.
 //
 // Defaults (docs/classic.md explains each): observation (cos, sin, thetadot);
-// u_max = 2 N m (the task's torque bound); gamma 0.98 per 0.05 s step;
+// u_max = 2 N m (the task's torque bound); gamma 0.95 per 0.05 s step, alpha 1, beta 0.5, xi_max 9.5;
 // white Gaussian noise; shape matrices diag(2, 2, 0.5) for both networks.
 #include "classic/pendulum.hpp"
 
@@ -29,9 +29,9 @@ struct PendulumSetup {
   Noise::Params noise{.sigma = 1.0};
   AgentConfig agent = [] {
     AgentConfig c;
-    c.gamma = 0.98;
-    c.alpha = 0.5;
-    c.beta = 0.3;
+    c.gamma = 0.95;
+    c.alpha = 1.0;
+    c.beta = 0.5;
     c.lambda = 0.6;
     c.dt = 0.05;
     c.uMax = {2.0};
@@ -41,7 +41,7 @@ struct PendulumSetup {
     c.aMin = 0.4;
     c.tAdd = 1.0;
     c.eta = 0.9;
-    c.xiMax = 5.0;
+    c.xiMax = 9.5;  // see docs/classic.md: 5 eliminates the units that hold the pendulum up
     c.tErase = 3.0;
     c.gridLower = {-1.0, -1.0, -8.0};
     c.gridUpper = {1.0, 1.0, 8.0};
@@ -50,7 +50,7 @@ struct PendulumSetup {
   }();
   RunConfig run = [] {
     RunConfig r;
-    r.trials = 100;
+    r.trials = 200;
     r.evalEpisodes = 100;
     return r;
   }();

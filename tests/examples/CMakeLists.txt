@@ -5,3 +5,10 @@ endif()
 
 aegsbfn_add_test(test_classic_tasks SOURCES test_classic_tasks.cpp)
 target_include_directories(test_classic_tasks PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+
+aegsbfn_add_test(test_learning_programs SOURCES test_learning_programs.cpp
+                 LIBS aegsbfn_examples_common)
+target_compile_definitions(test_learning_programs PRIVATE
+  AEGSBFN_PENDULUM_EXE="$<TARGET_FILE:aegsbfn-pendulum>"
+  AEGSBFN_MOUNTAINCAR_EXE="$<TARGET_FILE:aegsbfn-mountaincar>")
+add_dependencies(test_learning_programs aegsbfn-pendulum aegsbfn-mountaincar)

@@ -1,0 +1,221 @@
+// Tests of the learning programs and their shared front end: short seeded
+// learning runs with a real outcome, determinism, the command line's error
+// handling (non-zero exit, no --out folder) and the run outputs.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "aegsbfn/learning/train.hpp"
+#include "aegsbfn/learning/white_gaussian_noise.hpp"
+#include "classic/pendulum.hpp"
+#include "common/learning_program.hpp"
+#include "common/parameter_table.hpp"
+#include "test_types.hpp"
+
+namespace fs = std::filesystem;
+using namespace aegsbfn;
+using namespace aegsbfn::examples;
+
+namespace {
+
+fs::path freshDir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("aegsbfn-test-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(p);
+  return p;
+}
+
+int run(const std::string& exe, const std::string& args) {
+  const std::string cmd = exe + " " + args + " >/dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string runOutput(const std::string& exe, const std::string& args) {
+  const fs::path f = freshDir("stderr");
+  std::system((exe + " " + args + " >/dev/null 2>" + f.string()).c_str());
+  std::ifstream in(f);
+  std::stringstream s;
+  s << in.rdbuf();
+  fs::remove(f);
+  return s.str();
+}
+
+std::vector<std::string> monitorRowsWithoutTime(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> rows;
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    if (n++ < 2) continue;  // the '#' JSON line (t_start) and the header
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    REQUIRE(cells.size() == 9);
+    cells[2].clear();  // t, the wall clock
+    std::string joined;
+    for (const auto& c : cells) joined += c + ",";
+    rows.push_back(joined);
+  }
+  return rows;
+}
+
+struct PendulumTestSetup {
+  using TaskType = Pendulum;
+  using Noise = WhiteGaussianNoise;
+  static constexpr int StateDim = 3;
+  static constexpr int ActionDim = 1;
+  Pendulum::Params task;
+  [[nodiscard]] Noise makeNoise(double) const { return Noise(Noise::Params{.sigma = 1.0}); }
+};
+
+AgentConfig pendulumConfig() {
+  AgentConfig c;
+  c.gamma = 0.95;
+  c.alpha = 1.0;
+  c.beta = 0.5;
+  c.dt = 0.05;
+  c.uMax = {2.0};
+  c.actorShape = {2.0, 2.0, 0.5};
+  c.criticShape = {2.0, 2.0, 0.5};
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("Pendulum: 60 trials of A-GSBFN beat an untrained agent by far", "[programs][learning]") {
+  const std::uint64_t seed = test::testSeed(1);
+  PendulumTestSetup setup;
+  Pendulum task;
+  auto untrained = makeAgent<PendulumTestSetup, AGsbfnGrowth, AGsbfnGrowth>(setup, pendulumConfig(), seed);
+  const EvalResult before = evaluateGreedy(untrained, task, 20, seed);
+  auto agent = makeAgent<PendulumTestSetup, AGsbfnGrowth, AGsbfnGrowth>(setup, pendulumConfig(), seed);
+  TrainOptions options;
+  options.trials = 60;
+  options.seed = seed;
+  train(agent, task, options);
+  const EvalResult after = evaluateGreedy(agent, task, 20, seed);
+  INFO("greedy mean return before " << before.meanReturn << ", after " << after.meanReturn);
+  CHECK(before.meanReturn < -900.0);
+  CHECK(after.meanReturn > -400.0);
+}
+
+TEST_CASE("ParameterTable: unknown keys and bad values name the key, file and line",
+          "[programs][config]") {
+  double gamma = 0.9;
+  std::string growth = "ae";
+  std::vector<double> shape{1.0};
+  ParameterTable t;
+  t.add("agent.gamma", &gamma, "discount");
+  t.add("run.growth", &growth, "growth", {"ae", "a", "none"});
+  t.add("agent.shape", &shape, "shape");
+  const fs::path f = freshDir("cfg.yaml");
+  {
+    std::ofstream(f) << "agent:\n  gamma: 0.5\n  gama: 0.1\n  shape: [1, x]\nrun:\n  growth: b\n";
+  }
+  try {
+    t.load(f.string());
+    FAIL("no error");
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    CHECK_THAT(m, Catch::Contains(f.string() + ":3: agent.gama: unknown key"));
+    CHECK_THAT(m, Catch::Contains(":4: agent.shape: entry 1: expected a finite number"));
+    CHECK_THAT(m, Catch::Contains(":6: run.growth: expected one of ae, a, none, got 'b'"));
+  }
+  CHECK(gamma == 0.9);  // nothing assigned from an invalid file
+  {
+    std::ofstream(f) << "agent:\n  gamma: 0.5\n  shape: [2, 3.5]\n";
+  }
+  t.load(f.string());
+  CHECK(gamma == 0.5);
+  CHECK(shape == std::vector<double>{2.0, 3.5});
+  const YAML::Node back = YAML::Load(t.toYaml());
+  CHECK(back["agent"]["gamma"].as<double>() == 0.5);
+  CHECK(back["run"]["growth"].as<std::string>() == "ae");
+  fs::remove(f);
+}
+
+#ifdef AEGSBFN_PENDULUM_EXE
+TEST_CASE("aegsbfn-pendulum: bad flags and configs exit non-zero and create no --out",
+          "[programs][cli]") {
+  const std::string exe = AEGSBFN_PENDULUM_EXE;
+  const fs::path out = freshDir("bad");
+  CHECK(run(exe, "--trials 2 --no-such-flag --out " + out.string()) != 0);
+  CHECK_FALSE(fs::exists(out));
+  CHECK(run(exe, "--growth bogus --out " + out.string()) != 0);
+  CHECK_FALSE(fs::exists(out));
+  const fs::path cfg = freshDir("bad.yaml");
+  { std::ofstream(cfg) << "agent:\n  gamma: 0.9\n  nope: 1\n"; }
+  CHECK(run(exe, "--trials 2 --config " + cfg.string() + " --out " + out.string()) == 2);
+  CHECK_FALSE(fs::exists(out));
+  CHECK_THAT(runOutput(exe, "--trials 2 --config " + cfg.string()),
+             Catch::Contains(cfg.string() + ":3: agent.nope: unknown key"));
+  { std::ofstream(cfg) << "agent:\n  actor_shape: [1, 2]\n"; }  // 2 entries for a 3-D state
+  CHECK(run(exe, "--trials 2 --config " + cfg.string() + " --out " + out.string()) == 2);
+  CHECK_FALSE(fs::exists(out));
+  { std::ofstream(cfg) << "agent:\n  gamma: 1.5\n"; }
+  CHECK_THAT(runOutput(exe, "--trials 2 --config " + cfg.string() + " --out " + out.string()),
+             Catch::Contains("gamma"));
+  CHECK_FALSE(fs::exists(out));
+  CHECK(run(exe, "--help") == 0);
+  fs::remove(cfg);
+}
+
+TEST_CASE("aegsbfn-pendulum: a short run writes every output; same seed, same rows",
+          "[programs][cli]") {
+  const std::string exe = AEGSBFN_PENDULUM_EXE;
+  const fs::path a = freshDir("runA"), b = freshDir("runB"), c = freshDir("runC");
+  REQUIRE(run(exe, "--seed 7 --trials 5 --eval 3 --out " + a.string()) == 0);
+  REQUIRE(run(exe, "--seed 7 --trials 5 --eval 3 --out " + b.string()) == 0);
+  REQUIRE(run(exe, "--seed 8 --trials 5 --eval 3 --out " + c.string()) == 0);
+  for (const char* f : {"monitor.csv", "config.yaml", "summary.json"}) CHECK(fs::exists(a / f));
+  const YAML::Node s = YAML::LoadFile((a / "summary.json").string());  // JSON is YAML
+  CHECK(s["task"].as<std::string>() == "Pendulum-v1");
+  CHECK(s["growth"].as<std::string>() == "ae");
+  CHECK(s["seed"].as<int>() == 7);
+  CHECK(s["trials"].as<int>() == 5);
+  CHECK(s["steps"].as<int>() == 1000);
+  CHECK(s["first_success_trial"].IsDefined());
+  CHECK(s["successes"].as<int>() >= 0);
+  CHECK(std::isfinite(s["eval_mean_return"].as<double>()));
+  CHECK(s["eval_std_return"].as<double>() >= 0.0);
+  CHECK(s["actor_units"].as<int>() > 0);
+  CHECK(s["critic_units"].as<int>() > 0);
+  CHECK(s["wall_seconds"].as<double>() >= 0.0);
+  std::ifstream monitor(a / "monitor.csv");
+  std::string first, header;
+  std::getline(monitor, first);
+  std::getline(monitor, header);
+  CHECK_THAT(first, Catch::StartsWith("#{\"t_start\": ") && Catch::Contains("\"env_id\": \"Pendulum-v1\"}"));
+  CHECK(header == "r,l,t,trial,success,actor_units,critic_units,allocations,eliminations");
+  const auto rowsA = monitorRowsWithoutTime(a / "monitor.csv");
+  CHECK(rowsA.size() == 5);
+  CHECK(rowsA == monitorRowsWithoutTime(b / "monitor.csv"));
+  CHECK(rowsA != monitorRowsWithoutTime(c / "monitor.csv"));
+  // The resolved config repeats the run; an --out holding a run is refused.
+  const fs::path d = freshDir("runD");
+  REQUIRE(run(exe, "--config " + (a / "config.yaml").string() + " --out " + d.string()) == 0);
+  CHECK(rowsA == monitorRowsWithoutTime(d / "monitor.csv"));
+  CHECK(run(exe, "--trials 1 --out " + a.string()) == 2);
+  CHECK(rowsA == monitorRowsWithoutTime(a / "monitor.csv"));
+  for (const auto& p : {a, b, c, d}) fs::remove_all(p);
+}
+#endif
+
+#ifdef AEGSBFN_MOUNTAINCAR_EXE
+TEST_CASE("aegsbfn-mountaincar: 30 seeded trials reach the goal", "[programs][learning]") {
+  const fs::path out = freshDir("mc");
+  REQUIRE(run(AEGSBFN_MOUNTAINCAR_EXE, "--seed 1 --trials 30 --eval 0 --out " + out.string()) == 0);
+  const YAML::Node s = YAML::LoadFile((out / "summary.json").string());
+  CHECK(s["successes"].as<int>() > 0);
+  CHECK_FALSE(s["first_success_trial"].IsNull());
+  fs::remove_all(out);
+}
+#endif
