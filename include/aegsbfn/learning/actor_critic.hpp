@@ -251,9 +251,11 @@ class ActorCritic {
     if (actorNetwork.stateDim() != criticNetwork.stateDim())
       problems.add("actor network state dimension ", actorNetwork.stateDim(),
                    " differs from critic network state dimension ", criticNetwork.stateDim());
-    checkDt(problems, "actor growth", actorGrowth, params.dt);
-    checkDt(problems, "critic growth", criticGrowth, params.dt);
-    checkDt(problems, "noise", noise, params.dt);
+    if (std::isfinite(params.dt) && params.dt > 0.0) {
+      checkDt(problems, "actor growth", actorGrowth, params.dt);
+      checkDt(problems, "critic growth", criticGrowth, params.dt);
+      checkDt(problems, "noise", noise, params.dt);
+    }
     problems.throwIfAny();
     return params;
   }
