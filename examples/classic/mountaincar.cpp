@@ -3,7 +3,7 @@
 //
 // Defaults (docs/classic.md explains each): observation (x, v); one control
 // step is the time unit (dt = 1, so T_add = 100 and T_erase = 300 steps as
-// the paper's 1 s and 3 s at 0.01 s); u_max = 1; gamma 0.99; low-pass
+// the paper's 1 s and 3 s at 0.01 s); u_max = 1; gamma 0.995, lambda 0.95, alpha 0.2, beta 0.3; low-pass
 // Gaussian noise (sigma 1.5, tau 20 steps) so that exploration pushes in one
 // direction long enough to rock the car; shape matrices diag(1/0.15, 1/0.01).
 #include "classic/mountain_car.hpp"
@@ -32,10 +32,10 @@ struct MountainCarSetup {
   Noise::Params noise{.sigma = 1.5, .tau = 20.0, .dt = 1.0};
   AgentConfig agent = [] {
     AgentConfig c;
-    c.gamma = 0.99;
-    c.alpha = 0.5;
+    c.gamma = 0.995;
+    c.alpha = 0.2;
     c.beta = 0.3;
-    c.lambda = 0.9;
+    c.lambda = 0.95;
     c.dt = 1.0;
     c.uMax = {1.0};
     c.actorShape = {1.0 / 0.15, 1.0 / 0.01};
