@@ -31,13 +31,13 @@ fs::path freshDir(const std::string& name) {
   return p;
 }
 
-int run(const std::string& exe, const std::string& args) {
+[[maybe_unused]] int run(const std::string& exe, const std::string& args) {
   const std::string cmd = exe + " " + args + " >/dev/null 2>&1";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string runOutput(const std::string& exe, const std::string& args) {
+[[maybe_unused]] std::string runOutput(const std::string& exe, const std::string& args) {
   const fs::path f = freshDir("stderr");
   std::system((exe + " " + args + " >/dev/null 2>" + f.string()).c_str());
   std::ifstream in(f);
@@ -47,7 +47,7 @@ std::string runOutput(const std::string& exe, const std::string& args) {
   return s.str();
 }
 
-std::vector<std::string> monitorRowsWithoutTime(const fs::path& file) {
+[[maybe_unused]] std::vector<std::string> monitorRowsWithoutTime(const fs::path& file) {
   std::ifstream in(file);
   std::vector<std::string> rows;
   std::string line;
