@@ -55,6 +55,12 @@ struct FigureOptions {
 
 namespace detail {
 
+[[nodiscard]] inline std::string shortNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 [[nodiscard]] inline std::vector<std::size_t> thinned(std::size_t n, std::size_t maxPoints) {
   std::vector<std::size_t> idx;
   if (n == 0) return idx;
@@ -197,8 +203,8 @@ std::optional<SvgPlot> bandFigure(const std::vector<const RunFolder*>& runs, Svg
                                    "(use --all-trajectories to draw them anyway)");
     return std::nullopt;
   }
-  plot.addHorizontalLine(fo.lStand, concat("l_stand = ", fo.lStand, " m"));
-  plot.addHorizontalLine(fo.lDown, concat("l_down = ", fo.lDown, " m"));
+  plot.addHorizontalLine(fo.lStand, concat("l_stand = ", detail::shortNumber(fo.lStand), " m"));
+  plot.addHorizontalLine(fo.lDown, concat("l_down = ", detail::shortNumber(fo.lDown), " m"));
   note.pop_back();
   plot.setNote(note);
   return plot;
@@ -220,7 +226,7 @@ std::optional<SvgPlot> bandFigure(const std::vector<const RunFolder*>& runs, Svg
   const double tolerance = traj.rows() > 1 ? (t1 - t0) / static_cast<double>(traj.rows() - 1) : 0;
   SvgPlot::Options o;
   o.title = concat("Stick figures of ", std::filesystem::path(traj.path()).filename().string());
-  o.xLabel = concat("x (m), snapshot k drawn shifted by k * ", spacing, " m");
+  o.xLabel = concat("x (m); snapshot k is drawn shifted right by k * ", detail::shortNumber(spacing), " m");
   o.yLabel = "z, height above the floor (m)";
   o.equalAspect = true;
   o.height = 420;

@@ -115,18 +115,15 @@ class SvgPlot {
       << "\" height=\"" << num(opt_.height) << "\" viewBox=\"0 0 " << num(opt_.width) << ' '
       << num(opt_.height) << "\" font-family=\"Helvetica, Arial, sans-serif\" font-size=\"12\">\n"
       << "<title>" << escape(opt_.title) << "</title>\n"
-      << "<defs><clipPath id=\"plot-area\"><rect x=\"" << num(f.left) << "\" y=\"" << num(f.top)
-      << "\" width=\"" << num(f.right - f.left) << "\" height=\"" << num(f.bottom - f.top)
-      << "\"/></clipPath></defs>\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
       << "<text class=\"title\" x=\"" << num(opt_.width / 2) << "\" y=\"22\" text-anchor=\"middle\""
       << " font-size=\"15\">" << escape(opt_.title) << "</text>\n";
     axes(o, f);
-    o << "<g class=\"data\" clip-path=\"url(#plot-area)\">\n";
+    o << "<g class=\"data\">\n";
     for (const auto& s : series_) {
       if (s.lower.empty() || s.x.empty()) continue;
-      o << "<path class=\"band\" data-series=\"" << escape(s.label) << "\" fill=\"" << s.color
-        << "\" fill-opacity=\"0.18\" stroke=\"none\" d=\"";
+      o << "<path class=\"band\" data-series=\"" << escape(s.label) << "\" fill=\""
+        << lighter(s.color) << "\" opacity=\"0.55\" stroke=\"none\" d=\"";
       for (std::size_t i = 0; i < s.x.size(); ++i)
         o << (i ? " L" : "M") << num(f.px(s.x[i])) << ',' << num(f.py(s.upper[i]));
       for (std::size_t i = s.x.size(); i-- > 0;)
@@ -199,8 +196,13 @@ class SvgPlot {
   struct Frame {
     double left, right, top, bottom;
     double x0, x1, y0, y1;
-    [[nodiscard]] double px(double x) const { return left + (x - x0) / (x1 - x0) * (right - left); }
-    [[nodiscard]] double py(double y) const { return bottom - (y - y0) / (y1 - y0) * (bottom - top); }
+    // Pixel coordinates, clamped to the plot area.
+    [[nodiscard]] double px(double x) const {
+      return std::clamp(left + (x - x0) / (x1 - x0) * (right - left), left, right);
+    }
+    [[nodiscard]] double py(double y) const {
+      return std::clamp(bottom - (y - y0) / (y1 - y0) * (bottom - top), top, bottom);
+    }
   };
 
   Options opt_;
@@ -208,6 +210,19 @@ class SvgPlot {
   std::vector<HLine> hlines_;
   std::vector<Text> texts_;
   std::string note_;
+
+  /// "#rrggbb" blended 70% towards white (band fill; other strings unchanged).
+  [[nodiscard]] static std::string lighter(const std::string& c) {
+    if (c.size() != 7 || c[0] != '#') return c;
+    std::string out = "#";
+    char buf[3];
+    for (int i = 0; i < 3; ++i) {
+      const int v = std::stoi(c.substr(1 + 2 * i, 2), nullptr, 16);
+      std::snprintf(buf, sizeof buf, "%02x", v + (255 - v) * 7 / 10);
+      out += buf;
+    }
+    return out;
+  }
 
   [[nodiscard]] static std::string num(double v) {
     char buf[32];
@@ -225,7 +240,8 @@ class SvgPlot {
   }
 
   [[nodiscard]] Frame frame() const {
-    Frame f{72, opt_.width - 18, 38, opt_.height - 58, 0, 0, 0, 0};
+    const double lw = legendWidth();
+    Frame f{72, opt_.width - 18 - (lw > 0 ? lw + 12 : 0), 38, opt_.height - 58, 0, 0, 0, 0};
     double xlo = std::numeric_limits<double>::infinity(), xhi = -xlo, ylo = xlo, yhi = -xlo;
     for (const auto& s : series_) {
       for (const double x : s.x) {
@@ -256,11 +272,9 @@ class SvgPlot {
     if (opt_.yMax) yhi = *opt_.yMax;
     if (xhi <= xlo) xlo -= 0.5, xhi += 0.5;
     if (yhi <= ylo) ylo -= 0.5, yhi += 0.5;
-    if (!opt_.yMin && !opt_.yMax) {
-      const double pad = 0.05 * (yhi - ylo);
-      ylo -= pad;
-      yhi += pad;
-    }
+    const double pad = 0.05 * (yhi - ylo);
+    if (!opt_.yMin) ylo -= pad;
+    if (!opt_.yMax) yhi += pad;
     if (opt_.equalAspect) {
       const double sx = (f.right - f.left) / (xhi - xlo), sy = (f.bottom - f.top) / (yhi - ylo);
       const double s = std::min(sx, sy);
@@ -316,7 +330,8 @@ class SvgPlot {
       << "</text>\n";
   }
 
-  void legend(std::ostringstream& o, const Frame& f) const {
+  /// The first series of each distinct non-empty label.
+  [[nodiscard]] std::vector<const SvgSeries*> legendEntries() const {
     std::vector<const SvgSeries*> shown;
     for (const auto& s : series_) {
       if (s.label.empty()) continue;
@@ -324,10 +339,21 @@ class SvgPlot {
       for (const auto* t : shown) seen = seen || t->label == s.label;
       if (!seen) shown.push_back(&s);
     }
+    return shown;
+  }
+
+  /// Legend box width, px (0 without entries); it sits right of the plot area.
+  [[nodiscard]] double legendWidth() const {
     std::size_t longest = 0;
+    const auto shown = legendEntries();
     for (const auto* s : shown) longest = std::max(longest, s->label.size());
-    const double w = 40 + 6.6 * static_cast<double>(longest), h = 8 + 18.0 * shown.size();
-    const double x = f.right - w - 8, y = f.top + 8;
+    return shown.empty() ? 0.0 : 40 + 6.8 * static_cast<double>(longest);
+  }
+
+  void legend(std::ostringstream& o, const Frame& f) const {
+    const auto shown = legendEntries();
+    const double w = legendWidth(), h = 8 + 18.0 * static_cast<double>(shown.size());
+    const double x = f.right + 12, y = f.top;
     o << "<g class=\"legend\">\n";
     if (!shown.empty())
       o << "<rect x=\"" << num(x) << "\" y=\"" << num(y) << "\" width=\"" << num(w)
