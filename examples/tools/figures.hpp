@@ -186,7 +186,7 @@ std::optional<SvgPlot> bandFigure(const std::vector<const RunFolder*>& runs, Svg
         s.color = c;
         s.width = 1.2;
         s.opacity = 0.8;
-        const auto h = traj.column("chest_height");
+        const auto h = traj.chestHeight();
         for (const std::size_t i : detail::thinned(traj.rows(), fo.maxPoints)) {
           s.x.push_back(traj.time()[i]);
           s.y.push_back(h[i]);

@@ -1,7 +1,10 @@
 // trajectory.hpp - Trajectory, one recorded trial read from a trajectory CSV
-// (a header row with a `time` column in seconds, then one row per recorded
-// step; other columns are named after what they hold: base pose, joint
-// angles in rad, chest_height in m, contact_* flags). No paper equation;
+// (a header row with a time column, `time` or `t`, in seconds, then one row
+// per recorded step; other columns are named after what they hold: base
+// pose, joint angles in rad, chest_height in m, contact flags). This reads
+// the files of aegsbfn::TrajectoryRecorder (t, base_x..base_yaw, one column
+// per joint, floor_<body>, seat_<body>) as well as files that carry a
+// chest_height column. No paper equation;
 // the input of the chest-height (Figs. 10-11) and stick-figure (Fig. 7)
 // plots.
 //
@@ -28,9 +31,10 @@ namespace aegsbfn::tools {
 class Trajectory {
  public:
   /// Reads a trajectory CSV. Throws std::runtime_error naming the file and
-  /// line when it is malformed, has no `time` column, or time decreases.
+  /// line when it is malformed, has no `time` (or `t`) column, or time
+  /// decreases.
   explicit Trajectory(const std::string& path) : table_(CsvTable::read(path)) {
-    time_ = table_.numbers("time");
+    time_ = table_.numbers(table_.hasColumn("time") || !table_.hasColumn("t") ? "time" : "t");
     for (std::size_t i = 1; i < time_.size(); ++i)
       if (time_[i] < time_[i - 1])
         throw std::runtime_error(concat(path, ":", table_.lineOf(i),
@@ -66,6 +70,24 @@ class Trajectory {
       throw std::runtime_error(concat(path(), ": expected a column '", name, "' (or '*_", name,
                                       "'), not found"));
     return table_.numbers(*r);
+  }
+
+  /// Chest height per row, m: the chest_height column when there is one, else
+  /// the point at (chestX, chestZ) in the base frame (defaults: the HOAP-1
+  /// chest_imu frame, 0.027 m behind and 0.114 m above the pelvis) from
+  /// base_z and base_pitch (rotation about +y). Throws std::runtime_error
+  /// naming the file when neither is available.
+  [[nodiscard]] std::vector<double> chestHeight(double chestX = -0.027,
+                                                double chestZ = 0.114) const {
+    if (table_.hasColumn("chest_height")) return table_.numbers("chest_height");
+    if (!table_.hasColumn("base_z") || !table_.hasColumn("base_pitch"))
+      throw std::runtime_error(concat(path(), ": expected a column 'chest_height', or 'base_z' "
+                                      "and 'base_pitch' to compute it; not found"));
+    std::vector<double> h = table_.numbers("base_z");
+    const std::vector<double> p = table_.numbers("base_pitch");
+    for (std::size_t i = 0; i < h.size(); ++i)
+      h[i] += -chestX * std::sin(p[i]) + chestZ * std::cos(p[i]);
+    return h;
   }
 
   /// Index of the row whose time is nearest to t (the earlier on a tie).

@@ -273,3 +273,46 @@ TEST_CASE("Stick-figure snapshots: one polyline of 6 points per time in the reco
   CHECK_FALSE(stickFigure(t, {9, 10}, FigureOptions{}, skipped, why));
   CHECK_THAT(why, Contains("no snapshot time"));
 }
+
+TEST_CASE("Trajectories in the TrajectoryRecorder format: t column, chest height from the base",
+          "[tools][stick][figures]") {
+  aegsbfn::test::ScratchDir dir("recorder");
+  const auto run = dir.path() / "standup" / "ae" / "seed-007";
+  aegsbfn::test::writeFile(run / "monitor.csv",
+                           "#{\"t_start\": 0, \"env_id\": \"standup\"}\n"
+                           "r,l,t,trial,success,actor_units,critic_units,allocations,eliminations\n"
+                           "-3,1000,1,1,1,4,4,3,0\n");
+  const auto file = run / "trajectory-trial-00001.csv";
+  aegsbfn::test::writeFile(
+      file,
+      "t,base_x,base_y,base_z,base_roll,base_pitch,base_yaw,hip_pitch,knee,ankle_pitch,"
+      "floor_trunk,floor_thighs,floor_shanks,floor_feet,seat_trunk,seat_thighs,seat_shanks,"
+      "seat_feet\n"
+      "0,0,0,0.237,0,0,0,0,0,0,0,0,0,1,0,0,0,0\n"
+      "0.01,0.02,0,0.2,0,0.3,0,-0.8,0.9,-0.4,0,0,0,1,0,0,0,0\n");
+  const Trajectory t(file.string());
+  REQUIRE(t.rows() == 2);
+  CHECK(t.time()[1] == 0.01);
+  const auto h = t.chestHeight();
+  CHECK(h[0] == Approx(0.351));
+  CHECK(h[1] == Approx(0.2 + 0.027 * std::sin(0.3) + 0.114 * std::cos(0.3)));
+  const StickFigure f = StickFigure::fromRow(t, 1, StickFigure::Geometry{});
+  CHECK(f.points[4].x == Approx(0.02));
+  CHECK(f.points[4].z == Approx(0.2));
+  CHECK(f.points[5].x - f.points[4].x == Approx(0.2435 * std::sin(0.3)));  // leaning forward
+  // Foot pitch = 0.3 - 0.8 + 0.9 - 0.4 = 0: the sole is level.
+  CHECK(f.points[0].z == Approx(f.points[1].z));
+
+  const auto runs = findRunFolders(dir.path());
+  std::vector<const RunFolder*> sel{&runs[0]};
+  std::string why;
+  const auto plot = chestHeightFigure(sel, FigureOptions{}, why);
+  REQUIRE(plot);
+  const auto svg = checkedSvg(plot->render());
+  REQUIRE(seriesOf(*svg, "AE-GSBFN").size() == 1);
+  CHECK(pointCount(*seriesOf(*svg, "AE-GSBFN")[0]->attribute("points")) == 2);
+
+  aegsbfn::test::writeFile(file, "t,hip_pitch\n0,0\n");
+  CHECK_THROWS_WITH(chestHeightFigure(sel, FigureOptions{}, why),
+                    Contains(file.string()) && Contains("'chest_height'"));
+}
