@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -35,13 +36,17 @@ static_assert(GrowthPolicyFor<NoGrowth, GaussianSoftmaxNetwork<2, 1>>);
 
 /// Adds units on a regular grid: counts[k] points along dimension k, evenly
 /// spaced from lower[k] to upper[k] inclusive (a single point sits at the
-/// middle). Throws std::invalid_argument on mismatched sizes, a count < 1,
-/// lower > upper, or a grid larger than the network's maxUnits.
+/// middle; both bounds are hit exactly), the first dimension varying fastest.
+/// The bounds are deduced from the network's Scalar, so any Eigen vector
+/// converts. Throws std::invalid_argument, adding nothing, on mismatched
+/// sizes, a count < 1, non-finite bounds, lower > upper, or a grid larger
+/// than the network's maxUnits.
 /// @return the number of units added.
 template <int StateDim, int OutDim, class Scalar>
 Index placeGrid(GaussianSoftmaxNetwork<StateDim, OutDim, Scalar>& net,
-                const Eigen::Ref<const VectorX<Scalar>>& lower,
-                const Eigen::Ref<const VectorX<Scalar>>& upper, const std::vector<Index>& counts) {
+                const Eigen::Ref<const VectorX<std::type_identity_t<Scalar>>>& lower,
+                const Eigen::Ref<const VectorX<std::type_identity_t<Scalar>>>& upper,
+                const std::vector<Index>& counts) {
   const Index n = net.stateDim();
   if (lower.size() != n || upper.size() != n || Index(counts.size()) != n)
     throwInvalidArgument("placeGrid", "expected ", n, " bounds and counts, got ", lower.size(),
@@ -65,9 +70,10 @@ Index placeGrid(GaussianSoftmaxNetwork<StateDim, OutDim, Scalar>& net,
   typename GaussianSoftmaxNetwork<StateDim, OutDim, Scalar>::StateVector c(n);
   for (Index added = 0; added < Index(total); ++added) {
     for (Index k = 0; k < n; ++k)
-      c(k) = counts[k] == 1 ? (lower(k) + upper(k)) / 2
-                            : lower(k) + (upper(k) - lower(k)) * Scalar(digit[k]) /
-                                             Scalar(counts[k] - 1);
+      c(k) = counts[k] == 1             ? (lower(k) + upper(k)) / 2
+             : digit[k] == counts[k] - 1 ? upper(k)  // lower + (upper - lower) may miss it
+                                         : lower(k) + (upper(k) - lower(k)) * Scalar(digit[k]) /
+                                                          Scalar(counts[k] - 1);
     net.addUnit(c);
     for (Index k = 0; k < n; ++k) {  // odometer increment
       if (++digit[k] < counts[k]) break;
