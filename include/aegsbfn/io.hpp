@@ -1,6 +1,7 @@
 // aegsbfn/io.hpp - the io layer: checkpoints and monitor.csv logs.
 #pragma once
 
+#include "aegsbfn/io/agent_checkpoint.hpp"
 #include "aegsbfn/io/atomic_file.hpp"
 #include "aegsbfn/io/byte_reader.hpp"
 #include "aegsbfn/io/byte_writer.hpp"
@@ -15,3 +16,5 @@
 #include "aegsbfn/io/monitor_writer.hpp"
 #include "aegsbfn/io/network_checkpoint.hpp"
 #include "aegsbfn/io/network_serializer.hpp"
+#include "aegsbfn/io/noise_serializer.hpp"
+#include "aegsbfn/io/number_text.hpp"

@@ -28,25 +28,12 @@
 
 #include "aegsbfn/core/error.hpp"
 #include "aegsbfn/io/monitor_row.hpp"
+#include "aegsbfn/io/number_text.hpp"
 
 namespace aegsbfn::io {
 
 inline constexpr std::string_view monitorHeader =
     "r,l,t,trial,success,actor_units,critic_units,allocations,eliminations";
-
-/// Shortest round-trip text of a double (std::to_chars).
-[[nodiscard]] inline std::string formatNumber(double v) {
-  char buffer[64];
-  const auto res = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, res.ptr);
-}
-
-template <class Int>
-[[nodiscard]] std::string formatInteger(Int v) {
-  char buffer[32];
-  const auto res = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, res.ptr);
-}
 
 /// JSON string literal of s (quotes, backslash and control characters escaped).
 [[nodiscard]] inline std::string jsonString(std::string_view s) {

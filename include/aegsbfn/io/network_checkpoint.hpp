@@ -26,6 +26,7 @@
 #include "aegsbfn/io/checkpoint_file.hpp"
 #include "aegsbfn/io/file_system.hpp"
 #include "aegsbfn/io/network_serializer.hpp"
+#include "aegsbfn/io/number_text.hpp"
 #include "aegsbfn/network/gaussian_softmax_network.hpp"
 
 namespace aegsbfn::io {
@@ -44,7 +45,7 @@ namespace detail {
 inline void addCounterInfo(Checkpoint& c, const TrainingCounters& counters) {
   c.info = systemInfo();
   if (std::isfinite(counters.wallSeconds))
-    c.info.emplace_back("wall_seconds", concat(counters.wallSeconds));
+    c.info.emplace_back("wall_seconds", formatNumber(counters.wallSeconds));
 }
 
 template <class Scalar>
