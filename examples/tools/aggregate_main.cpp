@@ -24,8 +24,7 @@ int main(int argc, char** argv) try {
       "by task and method (summary.json 'growth', else the parent folder's name)."};
   std::string runsDir, out;
   std::size_t window = 100;
-  app.add_option("RUNS_DIR", runsDir, "folder searched recursively for run folders")
-      ->required();
+  app.add_option("RUNS_DIR", runsDir, "folder searched recursively for run folders")->required();
   app.add_option("--out", out,
                  "aggregate JSON to write (default RUNS_DIR/aggregate.json); the table goes to "
                  "the same name with extension .txt");

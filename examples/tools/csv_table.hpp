@@ -63,12 +63,12 @@ class CsvTable {
       if (!haveHeader) {
         for (std::size_t i = 0; i < fields.size(); ++i) {
           if (fields[i].empty())
-            throw std::runtime_error(concat(source, ":", lineNo, ": header column ", i + 1,
-                                            " has no name"));
+            throw std::runtime_error(
+                concat(source, ":", lineNo, ": header column ", i + 1, " has no name"));
           for (std::size_t j = 0; j < i; ++j)
             if (fields[j] == fields[i])
-              throw std::runtime_error(concat(source, ":", lineNo, ": header names column '",
-                                              fields[i], "' twice"));
+              throw std::runtime_error(
+                  concat(source, ":", lineNo, ": header names column '", fields[i], "' twice"));
         }
         t.header_ = std::move(fields);
         t.headerLine_ = lineNo;

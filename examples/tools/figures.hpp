@@ -124,9 +124,8 @@ std::optional<SvgPlot> bandFigure(const std::vector<const RunFolder*>& runs, Svg
   o.xLabel = "trial";
   o.yLabel = concat(actor ? "actor" : "critic", " basis functions (units)");
   o.yMin = 0.0;
-  return detail::bandFigure(runs, o, fo, [&](const RunFolder& r) {
-    return actor ? r.actorUnits : r.criticUnits;
-  }, why);
+  return detail::bandFigure(
+      runs, o, fo, [&](const RunFolder& r) { return actor ? r.actorUnits : r.criticUnits; }, why);
 }
 
 /// Success rate over a moving window of trials vs trial.
@@ -138,9 +137,12 @@ std::optional<SvgPlot> bandFigure(const std::vector<const RunFolder*>& runs, Svg
   o.yLabel = concat("success rate over the last ", fo.window, " trials (fraction)");
   o.yMin = -0.02;
   o.yMax = 1.02;
-  return detail::bandFigure(runs, o, fo, [&](const RunFolder& r) {
-    return movingMean(std::vector<double>(r.success.begin(), r.success.end()), fo.window);
-  }, why);
+  return detail::bandFigure(
+      runs, o, fo,
+      [&](const RunFolder& r) {
+        return movingMean(std::vector<double>(r.success.begin(), r.success.end()), fo.window);
+      },
+      why);
 }
 
 /// Return per trial (moving mean over the window) vs trial.
@@ -151,9 +153,8 @@ std::optional<SvgPlot> bandFigure(const std::vector<const RunFolder*>& runs, Svg
   o.title = concat("Return vs trial (", runs.front()->task, ")");
   o.xLabel = "trial";
   o.yLabel = concat("return, moving mean over ", fo.window, " trials (reward sum)");
-  return detail::bandFigure(runs, o, fo, [&](const RunFolder& r) {
-    return movingMean(r.ret, fo.window);
-  }, why);
+  return detail::bandFigure(
+      runs, o, fo, [&](const RunFolder& r) { return movingMean(r.ret, fo.window); }, why);
 }
 
 /// Chest height over time, one thin line per trajectory of a successful
@@ -199,8 +200,9 @@ std::optional<SvgPlot> bandFigure(const std::vector<const RunFolder*>& runs, Svg
   }
   if (drawn == 0) {
     why = seen == 0 ? "no trajectory CSV in the run folders"
-                    : concat(seen, " trajectory CSV(s), none of a successful trial "
-                                   "(use --all-trajectories to draw them anyway)");
+                    : concat(seen,
+                             " trajectory CSV(s), none of a successful trial "
+                             "(use --all-trajectories to draw them anyway)");
     return std::nullopt;
   }
   plot.addHorizontalLine(fo.lStand, concat("l_stand = ", detail::shortNumber(fo.lStand), " m"));
@@ -226,7 +228,8 @@ std::optional<SvgPlot> bandFigure(const std::vector<const RunFolder*>& runs, Svg
   const double tolerance = traj.rows() > 1 ? (t1 - t0) / static_cast<double>(traj.rows() - 1) : 0;
   SvgPlot::Options o;
   o.title = concat("Stick figures of ", std::filesystem::path(traj.path()).filename().string());
-  o.xLabel = concat("x (m); snapshot k is drawn shifted right by k * ", detail::shortNumber(spacing), " m");
+  o.xLabel = concat("x (m); snapshot k is drawn shifted right by k * ",
+                    detail::shortNumber(spacing), " m");
   o.yLabel = "z, height above the floor (m)";
   o.equalAspect = true;
   o.height = 420;

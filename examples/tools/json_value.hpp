@@ -72,11 +72,21 @@ class JsonValue {
     std::string out = "\"";
     for (const char c : s) {
       switch (c) {
-        case '"': out += "\\\""; break;
-        case '\\': out += "\\\\"; break;
-        case '\n': out += "\\n"; break;
-        case '\r': out += "\\r"; break;
-        case '\t': out += "\\t"; break;
+        case '"':
+          out += "\\\"";
+          break;
+        case '\\':
+          out += "\\\\";
+          break;
+        case '\n':
+          out += "\\n";
+          break;
+        case '\r':
+          out += "\\r";
+          break;
+        case '\t':
+          out += "\\t";
+          break;
         default:
           if (static_cast<unsigned char>(c) < 0x20) {
             static constexpr char hex[] = "0123456789abcdef";
@@ -136,13 +146,23 @@ class JsonValue {
       if (depth > maxDepth) fail("at most 64 nested arrays/objects", "deeper nesting");
       if (pos >= text.size()) fail("a value", "end of input");
       switch (text[pos]) {
-        case '{': return object(depth);
-        case '[': return array(depth);
-        case '"': return JsonValue(string());
-        case 't': expectWord("true"); return JsonValue(true);
-        case 'f': expectWord("false"); return JsonValue(false);
-        case 'n': expectWord("null"); return JsonValue();
-        default: return JsonValue(number());
+        case '{':
+          return object(depth);
+        case '[':
+          return array(depth);
+        case '"':
+          return JsonValue(string());
+        case 't':
+          expectWord("true");
+          return JsonValue(true);
+        case 'f':
+          expectWord("false");
+          return JsonValue(false);
+        case 'n':
+          expectWord("null");
+          return JsonValue();
+        default:
+          return JsonValue(number());
       }
     }
 
@@ -213,10 +233,14 @@ class JsonValue {
         if (pos >= text.size()) fail("4 hex digits after \\u", "end of input");
         const char c = text[pos];
         v <<= 4;
-        if (c >= '0' && c <= '9') v |= unsigned(c - '0');
-        else if (c >= 'a' && c <= 'f') v |= unsigned(c - 'a' + 10);
-        else if (c >= 'A' && c <= 'F') v |= unsigned(c - 'A' + 10);
-        else fail("4 hex digits after \\u", peekText());
+        if (c >= '0' && c <= '9')
+          v |= unsigned(c - '0');
+        else if (c >= 'a' && c <= 'f')
+          v |= unsigned(c - 'a' + 10);
+        else if (c >= 'A' && c <= 'F')
+          v |= unsigned(c - 'A' + 10);
+        else
+          fail("4 hex digits after \\u", peekText());
       }
       return v;
     }
@@ -259,14 +283,30 @@ class JsonValue {
         if (pos >= text.size()) fail("an escape", "end of input");
         const char e = text[pos++];
         switch (e) {
-          case '"': out += '"'; break;
-          case '\\': out += '\\'; break;
-          case '/': out += '/'; break;
-          case 'b': out += '\b'; break;
-          case 'f': out += '\f'; break;
-          case 'n': out += '\n'; break;
-          case 'r': out += '\r'; break;
-          case 't': out += '\t'; break;
+          case '"':
+            out += '"';
+            break;
+          case '\\':
+            out += '\\';
+            break;
+          case '/':
+            out += '/';
+            break;
+          case 'b':
+            out += '\b';
+            break;
+          case 'f':
+            out += '\f';
+            break;
+          case 'n':
+            out += '\n';
+            break;
+          case 'r':
+            out += '\r';
+            break;
+          case 't':
+            out += '\t';
+            break;
           case 'u': {
             unsigned cp = hex4();
             if (cp >= 0xD800 && cp < 0xDC00) {

@@ -48,8 +48,8 @@ struct MethodSummary {
 };
 
 /// Groups runs by (task, method), in the order of findRunFolders().
-[[nodiscard]] inline std::vector<MethodSummary> summarizeMethods(
-    const std::vector<RunFolder>& runs, std::size_t lastWindow = 100) {
+[[nodiscard]] inline std::vector<MethodSummary> summarizeMethods(const std::vector<RunFolder>& runs,
+                                                                 std::size_t lastWindow = 100) {
   std::vector<MethodSummary> out;
   std::vector<std::vector<const RunFolder*>> groups;
   for (const RunFolder& r : runs) {
@@ -112,8 +112,8 @@ namespace detail {
 }
 
 [[nodiscard]] inline std::string jsonMeanSd(const MeanSd& m) {
-  return concat("{\"mean\": ", jsonNumber(m.mean), ", \"sd\": ", jsonNumber(m.sd),
-                ", \"n\": ", m.n, "}");
+  return concat("{\"mean\": ", jsonNumber(m.mean), ", \"sd\": ", jsonNumber(m.sd), ", \"n\": ", m.n,
+                "}");
 }
 
 [[nodiscard]] inline std::string fixed(double v, int digits) {
@@ -171,12 +171,12 @@ namespace detail {
                                fixed(s.firstSuccessMin, 0) + " / " + fixed(s.firstSuccessMax, 0);
     const std::string actor = fixed(s.actorUnits.mean, 2) + " +- " + fixed(s.actorUnits.sd, 2);
     const std::string critic = fixed(s.criticUnits.mean, 2) + " +- " + fixed(s.criticUnits.sd, 2);
-    const std::string rate = fixed(s.successRateLast100.mean, 3) + " +- " +
-                             fixed(s.successRateLast100.sd, 3);
+    const std::string rate =
+        fixed(s.successRateLast100.mean, 3) + " +- " + fixed(s.successRateLast100.sd, 3);
     const std::string succ = concat(s.succeeded, "/", s.runs);
-    std::snprintf(line, sizeof line, "%-10s %-18s %5zu %9s %26s %17s %17s %15s\n",
-                  s.task.c_str(), s.label.c_str(), s.runs, succ.c_str(), firsts.c_str(),
-                  actor.c_str(), critic.c_str(), rate.c_str());
+    std::snprintf(line, sizeof line, "%-10s %-18s %5zu %9s %26s %17s %17s %15s\n", s.task.c_str(),
+                  s.label.c_str(), s.runs, succ.c_str(), firsts.c_str(), actor.c_str(),
+                  critic.c_str(), rate.c_str());
     o << line;
   }
   return o.str();

@@ -93,14 +93,10 @@ class SvgPlot {
   }
 
   /// A horizontal dashed line across the plot at y, labelled at its right end.
-  void addHorizontalLine(double y, std::string label) {
-    hlines_.push_back({y, std::move(label)});
-  }
+  void addHorizontalLine(double y, std::string label) { hlines_.push_back({y, std::move(label)}); }
 
   /// A text label centred at (x, y) in data coordinates.
-  void addText(double x, double y, std::string text) {
-    texts_.push_back({x, y, std::move(text)});
-  }
+  void addText(double x, double y, std::string text) { texts_.push_back({x, y, std::move(text)}); }
 
   /// A note printed under the plot area (e.g. "mean +- sd over 20 seeds").
   void setNote(std::string note) { note_ = std::move(note); }
@@ -173,12 +169,23 @@ class SvgPlot {
     std::string out;
     for (const char c : s) {
       switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        case '\'': out += "&apos;"; break;
-        default: out += c;
+        case '&':
+          out += "&amp;";
+          break;
+        case '<':
+          out += "&lt;";
+          break;
+        case '>':
+          out += "&gt;";
+          break;
+        case '"':
+          out += "&quot;";
+          break;
+        case '\'':
+          out += "&apos;";
+          break;
+        default:
+          out += c;
       }
     }
     return out;
@@ -323,8 +330,8 @@ class SvgPlot {
     }
     o << "</g>\n"
       << "<text class=\"x-label\" x=\"" << num(0.5 * (f.left + f.right)) << "\" y=\""
-      << num(f.bottom + 38) << "\" text-anchor=\"middle\" font-size=\"13\">"
-      << escape(opt_.xLabel) << "</text>\n"
+      << num(f.bottom + 38) << "\" text-anchor=\"middle\" font-size=\"13\">" << escape(opt_.xLabel)
+      << "</text>\n"
       << "<text class=\"y-label\" transform=\"translate(18," << num(0.5 * (f.top + f.bottom))
       << ") rotate(-90)\" text-anchor=\"middle\" font-size=\"13\">" << escape(opt_.yLabel)
       << "</text>\n";
@@ -357,7 +364,8 @@ class SvgPlot {
     o << "<g class=\"legend\">\n";
     if (!shown.empty())
       o << "<rect x=\"" << num(x) << "\" y=\"" << num(y) << "\" width=\"" << num(w)
-        << "\" height=\"" << num(h) << "\" fill=\"white\" fill-opacity=\"0.85\" stroke=\"#999\"/>\n";
+        << "\" height=\"" << num(h)
+        << "\" fill=\"white\" fill-opacity=\"0.85\" stroke=\"#999\"/>\n";
     for (std::size_t i = 0; i < shown.size(); ++i) {
       const double ly = y + 16 + 18.0 * i;
       o << "<line x1=\"" << num(x + 6) << "\" x2=\"" << num(x + 28) << "\" y1=\"" << num(ly - 4)

@@ -51,7 +51,8 @@ class Trajectory {
     if (table_.hasColumn(name)) return std::string(name);
     const std::string suffix = concat("_", name);
     for (const auto& h : table_.header())
-      if (h.size() > suffix.size() && h.compare(h.size() - suffix.size(), suffix.size(), suffix) == 0)
+      if (h.size() > suffix.size() &&
+          h.compare(h.size() - suffix.size(), suffix.size(), suffix) == 0)
         return h;
     return std::nullopt;
   }
@@ -67,8 +68,8 @@ class Trajectory {
   [[nodiscard]] std::vector<double> column(std::string_view name) const {
     const auto r = resolve(name);
     if (!r)
-      throw std::runtime_error(concat(path(), ": expected a column '", name, "' (or '*_", name,
-                                      "'), not found"));
+      throw std::runtime_error(
+          concat(path(), ": expected a column '", name, "' (or '*_", name, "'), not found"));
     return table_.numbers(*r);
   }
 
@@ -81,7 +82,8 @@ class Trajectory {
                                                 double chestZ = 0.114) const {
     if (table_.hasColumn("chest_height")) return table_.numbers("chest_height");
     if (!table_.hasColumn("base_z") || !table_.hasColumn("base_pitch"))
-      throw std::runtime_error(concat(path(), ": expected a column 'chest_height', or 'base_z' "
+      throw std::runtime_error(concat(path(),
+                                      ": expected a column 'chest_height', or 'base_z' "
                                       "and 'base_pitch' to compute it; not found"));
     std::vector<double> h = table_.numbers("base_z");
     const std::vector<double> p = table_.numbers("base_pitch");

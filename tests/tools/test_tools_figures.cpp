@@ -96,8 +96,7 @@ TEST_CASE("XmlChecker accepts well-formed XML and rejects the usual mistakes", "
   CHECK_THROWS_WITH(XmlChecker::parse("<a x=1/>"), Contains("quoted"));
 }
 
-TEST_CASE("SvgPlot writes valid SVG with series, bands, legend and escaped text",
-          "[tools][svg]") {
+TEST_CASE("SvgPlot writes valid SVG with series, bands, legend and escaped text", "[tools][svg]") {
   SvgPlot::Options o;
   o.title = "A & B <test>";
   o.xLabel = "trial";

@@ -43,9 +43,9 @@ TEST_CASE("aegsbfn-aggregate on the fixture writes the aggregate JSON and table"
           "[tools][programs]") {
   ScratchDir dir("aggregate");
   const auto out = dir.path() / "agg.json";
-  const auto r = runCommand(std::string(AEGSBFN_AGGREGATE_EXE) + " " + quoted(fixtureRuns()) +
-                                " --out " + quoted(out),
-                            dir.path());
+  const auto r = runCommand(
+      std::string(AEGSBFN_AGGREGATE_EXE) + " " + quoted(fixtureRuns()) + " --out " + quoted(out),
+      dir.path());
   INFO(r.output);
   REQUIRE(r.exitCode == 0);
   CHECK_THAT(r.output, Contains("6 run folders") && Contains("AE-GSBFN") && Contains("A-GSBFN"));
@@ -69,15 +69,15 @@ TEST_CASE("aegsbfn-plot on the fixture writes valid SVG figures with the expecte
   ScratchDir dir("plot");
   const auto figs = dir.path() / "figs";
   const auto traj = fixtureRuns() / "standup" / "ae" / "seed-000" / "trajectory-trial-00025.csv";
-  const auto r = runCommand(std::string(AEGSBFN_PLOT_EXE) + " " + quoted(fixtureRuns()) +
-                                " --out " + quoted(figs) + " --trajectory " + quoted(traj) +
-                                " --snapshots 0,0.5,1,1.5,2",
-                            dir.path());
+  const auto r =
+      runCommand(std::string(AEGSBFN_PLOT_EXE) + " " + quoted(fixtureRuns()) + " --out " +
+                     quoted(figs) + " --trajectory " + quoted(traj) + " --snapshots 0,0.5,1,1.5,2",
+                 dir.path());
   INFO(r.output);
   REQUIRE(r.exitCode == 0);
   CHECK_THAT(r.output, Contains("6 figure(s) written"));
-  for (const char* name : {"actor-units.svg", "critic-units.svg", "success-rate.svg",
-                           "return.svg", "chest-height.svg"}) {
+  for (const char* name : {"actor-units.svg", "critic-units.svg", "success-rate.svg", "return.svg",
+                           "chest-height.svg"}) {
     INFO(name);
     const std::string text = readFile(figs / name);
     REQUIRE_NOTHROW(XmlChecker::parse(text));
@@ -99,18 +99,18 @@ TEST_CASE("aegsbfn-plot skips figures without data and fails on malformed input"
             "#{\"t_start\": 0, \"env_id\": \"standup\"}\n"
             "r,l,t,trial,success,actor_units,critic_units,allocations,eliminations\n"
             "1,2,3,1,0,1,1,0,0\n");
-  auto r = runCommand(std::string(AEGSBFN_PLOT_EXE) + " " + quoted(runs) + " --out " +
-                          quoted(dir.path() / "figs"),
-                      dir.path());
+  auto r = runCommand(
+      std::string(AEGSBFN_PLOT_EXE) + " " + quoted(runs) + " --out " + quoted(dir.path() / "figs"),
+      dir.path());
   INFO(r.output);
   CHECK(r.exitCode == 0);
   CHECK_THAT(r.output, Contains("skipped chest-height.svg: no trajectory CSV"));
   CHECK(std::filesystem::exists(dir.path() / "figs" / "actor-units.svg"));
 
   writeFile(monitor, readFile(monitor) + "1,2,3,2,0,1,oops,0,0\n");
-  r = runCommand(std::string(AEGSBFN_PLOT_EXE) + " " + quoted(runs) + " --out " +
-                     quoted(dir.path() / "figs"),
-                 dir.path());
+  r = runCommand(
+      std::string(AEGSBFN_PLOT_EXE) + " " + quoted(runs) + " --out " + quoted(dir.path() / "figs"),
+      dir.path());
   CHECK(r.exitCode != 0);
   CHECK_THAT(r.output, Contains(monitor.string() + ":4: column 'critic_units'"));
   r = runCommand(std::string(AEGSBFN_AGGREGATE_EXE) + " " + quoted(runs), dir.path());

@@ -49,8 +49,8 @@ TEST_CASE("JsonValue rejects malformed JSON with source, line and column", "[too
 
 TEST_CASE("CsvTable reads a header, quoted fields and comments; names file and line",
           "[tools][csv]") {
-  const CsvTable t = CsvTable::parse("#{\"x\": 1}\r\na,b,c\r\n1,\"q, \"\"r\"\"\",3\r\n\r\n4,,6\n",
-                                     "t.csv");
+  const CsvTable t =
+      CsvTable::parse("#{\"x\": 1}\r\na,b,c\r\n1,\"q, \"\"r\"\"\",3\r\n\r\n4,,6\n", "t.csv");
   REQUIRE(t.comments().size() == 1);
   CHECK(t.comments()[0].first == "{\"x\": 1}");
   CHECK(t.rows() == 2);
@@ -201,7 +201,8 @@ TEST_CASE("Malformed run files fail naming the file and line", "[tools][runs]") 
   CHECK_THROWS_WITH(readRunFolder(run), Contains(summary) && Contains("'growth'"));
   writeFile(run / "summary.json", "{\"first_success_trial\": \"12\"}");
   CHECK_THROWS_WITH(readRunFolder(run), Contains(summary) && Contains("first_success_trial"));
-  writeFile(run / "summary.json", "{\"growth\": \"ae\", \"seed\": 0, \"first_success_trial\": null}");
+  writeFile(run / "summary.json",
+            "{\"growth\": \"ae\", \"seed\": 0, \"first_success_trial\": null}");
   CHECK(readRunFolder(run).method == "ae");
 
   ScratchDir empty("empty");

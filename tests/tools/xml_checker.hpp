@@ -85,8 +85,10 @@ class XmlChecker {
   void misc() {
     for (;;) {
       space();
-      if (at("<!--")) comment();
-      else return;
+      if (at("<!--"))
+        comment();
+      else
+        return;
     }
   }
   std::string reference() {
