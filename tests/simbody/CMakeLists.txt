@@ -7,3 +7,5 @@ endif()
 
 aegsbfn_add_test(test_urdf SOURCES test_urdf_reader.cpp test_urdf_hoap1.cpp
                  LIBS aegsbfn::simbody LABELS unit simbody)
+aegsbfn_add_test(test_plant SOURCES test_plant_humanoid.cpp test_plant_sagittal.cpp
+                 LIBS aegsbfn::simbody LABELS unit simbody)

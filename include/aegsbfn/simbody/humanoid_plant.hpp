@@ -161,11 +161,14 @@ struct HumanoidPlantOptions {
   /// If set, the base starts at this height (m) instead of on the soles.
   std::optional<double> initialBaseHeight;
 
-  /// 3-D HOAP-1 gains (SIMBODY-NOTES.md, 3-D model): legs kp 20, kd 0.3;
-  /// arms kp 5, kd 0.05.
+  /// 3-D HOAP-1 gains: legs kp 60, kd 0.3 (with the probe's kp 20 the three
+  /// pitch joints in series are softer than gravity's toppling stiffness
+  /// m g h = 14 N m/rad and the robot rocks on its heels); arms kp 5,
+  /// kd 0.05 (SIMBODY-NOTES.md); contact transition velocity 0.05 m/s.
   [[nodiscard]] static PlantOptions defaultPlantOptions() {
     PlantOptions o;
-    o.defaultGains = {20.0, 0.3};
+    o.defaultGains = {60.0, 0.3};
+    o.contact.transitionVelocity = 0.05;
     for (const char* arm : {"shoulder_pitch", "shoulder_roll", "upper_arm_yaw", "elbow"})
       o.gains.push_back({arm, {5.0, 0.05}});
     return o;

@@ -126,6 +126,13 @@ class PlantCore {
                    " rad/s exceeds the limit ", maxVelocity_[i]),
             i);
     const int n = static_cast<int>(numJoints());
+    const SimTK::Vector& current = servo_->command(integ_->getState());
+    bool same = true;
+    for (int i = 0; i < n && same; ++i)
+      same = current[i] == command.positions[i] &&
+             current[n + i] == (command.velocities.size() ? command.velocities[i] : 0.0) &&
+             current[2 * n + i] == (command.feedforward.size() ? command.feedforward[i] : 0.0);
+    if (same) return s;  // re-initializing the integrator costs extra realizations
     SimTK::Vector& c = servo_->updCommand(integ_->updAdvancedState());
     for (int i = 0; i < n; ++i) {
       c[i] = command.positions[i];

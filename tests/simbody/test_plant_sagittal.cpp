@@ -1,0 +1,215 @@
+// SagittalHumanoid (legs lumped, planar) on models/hoap1/hoap1.urdf and
+// chair.urdf: staying seated, toppling under a push,
+// torque limits at every step, determinism, S18 command rejection, CSV.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "aegsbfn/simbody/sagittal_humanoid.hpp"
+#include "aegsbfn/simbody/trajectory_recorder.hpp"
+#include "aegsbfn/simbody/urdf_reader.hpp"
+#include "test_types.hpp"
+
+using namespace aegsbfn;
+
+namespace {
+
+const RobotModel& hoap1() {
+  static const RobotModel m = readUrdf(AEGSBFN_MODEL_DIR "/hoap1/hoap1.urdf");
+  return m;
+}
+
+SagittalHumanoidOptions chairOptions() {
+  SagittalHumanoidOptions o;
+  o.plant.chair = ChairSeat::fromModel(readUrdf(AEGSBFN_MODEL_DIR "/hoap1/chair.urdf"));
+  return o;
+}
+
+/// Random-walk targets (+-step rad per control step within +-range of the
+/// start posture), the exploration the learner does.
+struct RandomWalk {
+  std::mt19937_64 rng;
+  Eigen::Vector3d start, now;
+  double step, range;
+  Eigen::VectorXd lo, hi;
+  RandomWalk(std::uint64_t seed, const PlantCore& plant, const Eigen::Vector3d& s,
+             double stepRad, double rangeRad)
+      : rng(seed), start(s), now(s), step(stepRad), range(rangeRad),
+        lo(plant.lowerLimits()), hi(plant.upperLimits()) {}
+  const Eigen::Vector3d& next() {
+    std::uniform_real_distribution<double> u(-step, step);
+    for (int i = 0; i < 3; ++i)
+      now[i] = std::clamp(std::clamp(now[i] + u(rng), start[i] - range, start[i] + range), lo[i], hi[i]);
+    return now;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("SagittalHumanoid: the chair file gives the seat", "[simbody][plant]") {
+  const ChairSeat seat = chairOptions().plant.chair;
+  CHECK(seat.present);
+  CHECK(seat.height == Approx(0.108));
+  CHECK(seat.xMin == Approx(-0.150));
+  CHECK(seat.xMax == Approx(0.0).margin(1e-12));
+  CHECK(seat.yMax == Approx(0.065));
+}
+
+TEST_CASE("SagittalHumanoid: lumped segments keep the model's mass", "[simbody][plant]") {
+  const PlantBlueprint bp = makeSagittalBlueprint(hoap1());
+  REQUIRE(bp.bodies.size() == 4);
+  double total = 0.0;
+  for (const auto& b : bp.bodies) total += b.mass;
+  CHECK(total == Approx(hoap1().totalMass()).epsilon(1e-12));
+  // Left + right thighs, shanks, feet+ankle links (URDF masses).
+  CHECK(bp.bodies[1].mass == Approx(2 * 0.4815).epsilon(1e-3));
+  CHECK(bp.bodies[2].mass == Approx(2 * 0.2914).epsilon(1e-3));
+  CHECK(bp.bodies[3].mass == Approx(2 * (0.3067 + 0.0204)).epsilon(1e-3));
+  REQUIRE(bp.servos.size() == 3);
+  CHECK(bp.servos[0].limits.effort == Approx(6.0));  // 2 x 3.0 N m
+  CHECK(bp.servos[1].limits.effort == Approx(9.0));  // 2 x 4.5 N m
+  CHECK(bp.servos[1].limits.lower == 0.0);
+}
+
+TEST_CASE("SagittalHumanoid: seated with constant targets stays seated 10 s", "[simbody][plant]") {
+  SagittalHumanoid plant(hoap1(), chairOptions());
+  const SagittalObservation start = plant.observe();
+  REQUIRE(start.onSeat);
+  const Eigen::Vector3d targets = plant.sagittalOptions().initialAngles;
+  for (int k = 0; k < 1000; ++k) {
+    REQUIRE(plant.step(targets));
+    const SagittalObservation o = plant.observe();
+    REQUIRE(o.onSeat);
+    REQUIRE_FALSE(o.otherOnFloor);
+  }
+  const SagittalObservation end = plant.observe();
+  INFO("hip moved " << (end.hip - start.hip).norm() * 1e3 << " mm, pitch " << start.trunkPitch
+                    << " -> " << end.trunkPitch);
+  CHECK((end.hip - start.hip).norm() < 5e-3);
+  CHECK(std::abs(end.trunkPitch - start.trunkPitch) < 0.1);
+}
+
+TEST_CASE("SagittalHumanoid: a push topples it off the chair", "[simbody][plant]") {
+  SagittalHumanoid plant(hoap1(), chairOptions());
+  const Eigen::Vector3d targets = plant.sagittalOptions().initialAngles;
+  const Eigen::Vector3d head(0.0, 0.0, 0.2125);  // head sphere centre, trunk frame
+  for (int k = 0; k < 400; ++k) {
+    if (k == 100) plant.setPush(0, head, Eigen::Vector3d(30.0, 0.0, 0.0));
+    if (k == 130) plant.clearPush();
+    REQUIRE(plant.step(targets));
+  }
+  const SagittalObservation o = plant.observe();
+  INFO("hip " << o.hip.transpose() << ", pitch " << o.trunkPitch << ", seat " << o.onSeat);
+  CHECK_FALSE(o.onSeat);
+  CHECK(o.otherOnFloor);
+  CHECK(o.trunkPitch > 1.0);  // fell forward
+}
+
+TEST_CASE("SagittalHumanoid: servo torque never exceeds the effort limit", "[simbody][plant]") {
+  const std::uint64_t seed = test::testSeed(20070914);
+  INFO("seed " << seed);
+  SagittalHumanoid plant(hoap1(), chairOptions());
+  RandomWalk walk(seed, plant, plant.sagittalOptions().initialAngles, 0.2, 0.8);
+  Eigen::VectorXd tau;
+  Eigen::Vector3d peak = Eigen::Vector3d::Zero();
+  const Eigen::VectorXd& limit = plant.effortLimits();
+  for (int k = 0; k < 300; ++k) {
+    REQUIRE(plant.step(walk.next()));
+    plant.servoTorques(tau);
+    for (int i = 0; i < 3; ++i) {
+      REQUIRE(std::abs(tau[i]) <= limit[i]);
+      peak[i] = std::max(peak[i], std::abs(tau[i]));
+    }
+  }
+  INFO("peak torques " << peak.transpose() << " limits " << limit.transpose());
+  CHECK(peak[0] == limit[0]);  // the hip saturates, so the clamp is exercised
+}
+
+TEST_CASE("SagittalHumanoid: same commands give bit-identical trajectories", "[simbody][plant]") {
+  const std::uint64_t seed = test::testSeed(20070914);
+  INFO("seed " << seed);
+  SagittalHumanoid a(hoap1(), chairOptions()), b(hoap1(), chairOptions());
+  const auto run = [&](SagittalHumanoid& p) {
+    RandomWalk walk(seed, p, p.sagittalOptions().initialAngles, 0.02, 0.5);
+    std::vector<double> trace;
+    for (int k = 0; k < 300; ++k) {
+      REQUIRE(p.step(walk.next()));
+      const SimTK::Vector& q = p.state().getQ();
+      for (int i = 0; i < q.size(); ++i) trace.push_back(q[i]);
+    }
+    return trace;
+  };
+  const std::vector<double> first = run(a);
+  CHECK(run(b) == first);
+  REQUIRE(a.reset());
+  CHECK(a.time() == 0.0);
+  CHECK(run(a) == first);
+}
+
+TEST_CASE("SagittalHumanoid: NaN and out-of-range targets are rejected before integration", "[simbody][plant]") {
+  SagittalHumanoid plant(hoap1(), chairOptions());
+  const Eigen::Vector3d targets = plant.sagittalOptions().initialAngles;
+  REQUIRE(plant.step(targets));
+  const SimTK::Vector q = plant.state().getQ(), u = plant.state().getU();
+  Eigen::VectorXd before;
+  plant.targets(before);
+
+  const HardwareStatus nan =
+      plant.step(Eigen::Vector3d(targets[0], std::numeric_limits<double>::quiet_NaN(), targets[2]));
+  CHECK(nan.code == HardwareStatusCode::NonFiniteCommand);
+  CHECK(nan.detail == "target position[1] is nan");
+  const HardwareStatus range = plant.step(Eigen::Vector3d(targets[0], targets[1], 1.5));
+  CHECK(range.code == HardwareStatusCode::OutOfRange);
+  CHECK(range.joint == 2);
+  CHECK(range.detail.find("target position[2] = 1.5 rad is outside [-1.04") != std::string::npos);
+
+  CHECK(plant.time() == 0.01);
+  CHECK(plant.stepCount() == 1);
+  for (int i = 0; i < q.size(); ++i) CHECK(plant.state().getQ()[i] == q[i]);
+  for (int i = 0; i < u.size(); ++i) CHECK(plant.state().getU()[i] == u[i]);
+  Eigen::VectorXd after;
+  plant.targets(after);
+  CHECK(after == before);
+}
+
+TEST_CASE("SagittalHumanoid: pressures sum to the feet's floor load; CSV export", "[simbody][plant]") {
+  SagittalHumanoid plant(hoap1(), chairOptions());
+  Eigen::VectorXd p;
+  plant.pressures(p);
+  double feet = 0.0;
+  for (const auto& c : plant.contacts())
+    if (plant.sphereBody(c.sphere) == 3 && c.surface == PenaltyContactForce::Surface::Floor)
+      feet += c.force[2];
+  REQUIRE(p.size() == 8);
+  CHECK(p.sum() == Approx(feet).epsilon(1e-12));
+  CHECK(p.head<4>().sum() == Approx(p.tail<4>().sum()).epsilon(1e-12));  // lumped: split evenly
+
+  TrajectoryRecorder rec(plant, 11);
+  rec.record(plant);
+  for (int k = 0; k < 10; ++k) {
+    REQUIRE(plant.step(plant.sagittalOptions().initialAngles));
+    rec.record(plant);
+  }
+  const std::string path = "test_plant_sagittal_trajectory.csv";
+  rec.writeCsv(path);
+  std::ifstream in(path);
+  std::string header, line;
+  std::getline(in, header);
+  CHECK(header ==
+        "t,base_x,base_y,base_z,base_roll,base_pitch,base_yaw,hip_pitch,knee,ankle_pitch,"
+        "floor_trunk,floor_thighs,floor_shanks,floor_feet,seat_trunk,seat_thighs,seat_shanks,seat_feet");
+  int rows = 0;
+  while (std::getline(in, line)) ++rows;
+  CHECK(rows == 11);
+  CHECK(rec.rows().back()[0] == Approx(0.1));
+  CHECK(rec.rows().back()[15] == 1.0);  // thighs on the seat
+  std::remove(path.c_str());
+  CHECK_THROWS_WITH(rec.writeCsv("/nonexistent-dir/x.csv"),
+                    "TrajectoryRecorder: cannot open '/nonexistent-dir/x.csv' for writing");
+}
