@@ -7,3 +7,10 @@ aegsbfn_add_test(test_learning
 aegsbfn_add_test(test_learning_no_malloc SOURCES test_no_malloc.cpp)
 target_compile_definitions(test_learning_no_malloc PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 target_compile_options(test_learning_no_malloc PRIVATE -UNDEBUG)
+
+# The examples of docs/learning.md, compiled and run.
+include(${PROJECT_SOURCE_DIR}/tests/network/doc_examples.cmake)
+aegsbfn_doc_examples(${CMAKE_CURRENT_BINARY_DIR}/test_learning_doc_examples.cpp
+  ${PROJECT_SOURCE_DIR}/docs/learning.md)
+aegsbfn_add_test(test_learning_docs SOURCES ${CMAKE_CURRENT_BINARY_DIR}/test_learning_doc_examples.cpp
+  LABELS unit learning)
