@@ -55,7 +55,7 @@ enum class IkStopReason {
 
 /// Parameters of the iterative position solver.
 struct PositionIkParameters {
-  int maxIterations = 100;    ///< cap on steps per solve
+  int maxIterations = 500;    ///< cap on steps per solve
   double tolerance = 1e-5;    ///< m, convergence threshold on |p* - p_tip|
   double maxTaskStep = 0.02;  ///< m, cap on |dP| per step
   double maxJointStep = 0.2;  ///< rad, cap on each |dtheta_i| per step
