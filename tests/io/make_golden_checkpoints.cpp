@@ -10,7 +10,9 @@
 #include <iostream>
 #include <string>
 
+#include "aegsbfn/io/agent_checkpoint.hpp"
 #include "aegsbfn/io/network_checkpoint.hpp"
+#include "agent_test_support.hpp"
 #include "golden_models.hpp"
 
 using namespace aegsbfn;
@@ -41,6 +43,26 @@ void write(const std::filesystem::path& dir, const std::string& name, Index stat
   if (!out) throw std::runtime_error("cannot write " + name + ".expected");
   std::cout << "wrote " << (dir / (name + ".aegc")).string() << "\n";
 }
+/// An AE-GSBFN agent after 3 trials of MinimalTask (seed 2024); expected
+/// outputs are the greedy action and the value at each golden state.
+void writeAgent(const std::filesystem::path& dir, const std::string& name) {
+  test::TestAgent agent = test::makeTestAgent(2024);
+  MinimalTask task;
+  TrainOptions options;
+  options.trials = 3;
+  options.seed = 2024;
+  train(agent, task, options);
+  io::saveAgentCheckpoint(dir / (name + ".aegc"), agent);
+  std::ofstream out(dir / (name + ".expected"));
+  out << "# state -> greedy action, value of " << name << ".aegc (to_chars shortest round-trip)\n";
+  for (const auto& s : test::golden::states(2)) {
+    const test::TestAgent::StateVector x(s[0], s[1]);
+    out << text(x(0)) << " " << text(x(1)) << " -> " << text(agent.greedyAction(x)(0)) << " "
+        << text(agent.value(x)) << "\n";
+  }
+  if (!out) throw std::runtime_error("cannot write " + name + ".expected");
+  std::cout << "wrote " << (dir / (name + ".aegc")).string() << "\n";
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -53,6 +75,7 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(dir);
     write<test::golden::NetD>(dir, "network-1.0-double", 3);
     write<test::golden::NetF>(dir, "network-1.0-float", 4);
+    writeAgent(dir, "agent-1.0-double");
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "make_golden_checkpoints: " << e.what() << "\n";

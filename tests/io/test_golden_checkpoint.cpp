@@ -8,11 +8,14 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "aegsbfn/io/agent_checkpoint.hpp"
 #include "aegsbfn/io/network_checkpoint.hpp"
+#include "agent_test_support.hpp"
 #include "golden_models.hpp"
 
 using namespace aegsbfn;
@@ -51,6 +54,23 @@ Expected readExpected(const std::filesystem::path& p) {
   return e;
 }
 
+/// The file was written by this compiler with these flags (then outputs must be bit-identical).
+bool writtenByThisBuild(const std::vector<std::uint8_t>& bytes, const std::string& source) {
+  const io::Checkpoint c = io::decodeCheckpoint(bytes, source);
+  const auto here = io::systemInfo();
+  const auto value = [&](const char* key) {
+    for (const auto& [k, v] : here)
+      if (k == key) return v;
+    return std::string();
+  };
+  return c.infoValue("compiler") == value("compiler") &&
+         c.infoValue("build_flags") == value("build_flags");
+}
+
+bool close(double got, double want, double eps) {
+  return std::abs(got - want) <= 64 * eps * (1 + std::abs(want));
+}
+
 template <class Net>
 void checkGolden(const std::string& name, Index stateDim) {
   const auto file = goldenDir / (name + ".aegc");
@@ -71,25 +91,14 @@ void checkGolden(const std::string& name, Index stateDim) {
     for (Index j = 0; j < y.size(); ++j) {
       const double want = e.outputs[k][std::size_t(j)];
       // Bit-exact with the compiler that wrote the file; a few ulps across compilers.
-      CHECK(std::abs(double(y(j)) - want) <=
-            64 * std::numeric_limits<typename Net::ScalarType>::epsilon() * (1 + std::abs(want)));
+      CHECK(close(double(y(j)), want, std::numeric_limits<typename Net::ScalarType>::epsilon()));
       same = same && double(y(j)) == want;
     }
     exact += same;
   }
   // With the compiler and flags that wrote the file, every output is bit-identical.
-  const io::Checkpoint c = io::decodeCheckpoint(bytes, file.string());
-  const auto here = io::systemInfo();
-  const auto value = [&](const char* key) {
-    for (const auto& [k, v] : here)
-      if (k == key) return v;
-    return std::string();
-  };
-  const bool sameBuild = c.infoValue("compiler") == value("compiler") &&
-                         c.infoValue("build_flags") == value("build_flags");
-  INFO(name << ": " << exact << " of 100 outputs bit-identical; written by "
-            << c.infoValue("compiler") << " (" << c.infoValue("build_flags") << ")");
-  if (sameBuild) CHECK(exact == 100);
+  INFO(name << ": " << exact << " of 100 outputs bit-identical");
+  if (writtenByThisBuild(bytes, file.string())) CHECK(exact == 100);
 }
 }  // namespace
 
@@ -99,4 +108,25 @@ TEST_CASE("golden network checkpoint, format 1.0, double", "[io][golden]") {
 
 TEST_CASE("golden network checkpoint, format 1.0, float, dynamic dims", "[io][golden]") {
   checkGolden<test::golden::NetF>("network-1.0-float", 4);
+}
+
+TEST_CASE("golden agent checkpoint, format 1.0", "[io][golden][agent]") {
+  const auto file = goldenDir / "agent-1.0-double.aegc";
+  const auto bytes = io::readFileBytes(file);
+  test::TestAgent agent = test::makeTestAgent(1);
+  io::loadAgentCheckpoint(file, agent);
+  CHECK(agent.counters().trials == 3);
+  CHECK(io::checkpointCore(io::encodeAgentCheckpoint(agent)) == io::checkpointCore(bytes));
+  const Expected e = readExpected(goldenDir / "agent-1.0-double.expected");
+  REQUIRE(e.states.size() == 100);
+  int exact = 0;
+  for (std::size_t k = 0; k < e.states.size(); ++k) {
+    const test::TestAgent::StateVector s(e.states[k][0], e.states[k][1]);
+    const double u = agent.greedyAction(s)(0), v = agent.value(s);
+    CHECK(close(u, e.outputs[k][0], std::numeric_limits<double>::epsilon()));
+    CHECK(close(v, e.outputs[k][1], std::numeric_limits<double>::epsilon()));
+    exact += u == e.outputs[k][0] && v == e.outputs[k][1];
+  }
+  INFO(exact << " of 100 bit-identical");
+  if (writtenByThisBuild(bytes, file.string())) CHECK(exact == 100);
 }
