@@ -130,7 +130,8 @@ class JsonValue {
     }
     [[nodiscard]] std::string peekText() const {
       if (pos >= text.size()) return "end of input";
-      return concat("'", text.substr(pos, 12), "'");
+      const std::string_view s = text.substr(pos, 12);
+      return concat("'", s.substr(0, s.find_first_of("\r\n")), "'");
     }
     void skipSpace() {
       while (pos < text.size() &&

@@ -74,7 +74,8 @@ int main(int argc, char** argv) try {
   app.add_flag("--all-trajectories", fo.allTrajectories,
                "chest-height figure: draw every trajectory CSV, not only successful trials");
   app.add_option("--trajectory", trajectories,
-                 "trajectory CSV to draw as stick figures (repeatable; one SVG each)");
+                 "trajectory CSV to draw as stick figures (repeatable; one SVG each)")
+      ->allow_extra_args(false);
   app.add_option("--snapshots", snapshots,
                  "comma-separated times (s) of the stick figures (default: 6 evenly spaced)");
   app.add_option("--joints", joints,
