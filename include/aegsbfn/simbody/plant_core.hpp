@@ -539,8 +539,8 @@ class PlantCore {
       const BlueprintBody& b = bp_.bodies[i];
       const Vec3 com = toVec3(b.com);
       // Inertia about the body origin (Simbody's convention).
-      const Eigen::Matrix3d io =
-          b.inertia + b.mass * (b.com.squaredNorm() * Eigen::Matrix3d::Identity() -
+      const ::Eigen::Matrix3d io =
+          b.inertia + b.mass * (b.com.squaredNorm() * ::Eigen::Matrix3d::Identity() -
                                 b.com * b.com.transpose());
       Body::Rigid body(MassProperties(
           b.mass, com,

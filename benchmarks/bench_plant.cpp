@@ -1,0 +1,172 @@
+// Speed of the Simbody humanoid plants (RTF = simulated s per wall s, one
+// core) with the 10 ms control loop, and the accuracy of the default
+// integrator against a tight-tolerance reference run. Run by hand:
+//   bench_plant [trials]
+// (a plain timed program; Google Benchmark's repetition model does not fit
+// 10 s closed-loop trials). Prints one line per scenario.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <random>
+
+#include "aegsbfn/simbody/humanoid_plant.hpp"
+#include "aegsbfn/simbody/sagittal_humanoid.hpp"
+#include "aegsbfn/simbody/urdf_reader.hpp"
+
+using namespace aegsbfn;
+
+namespace {
+
+struct Result {
+  double rtf = 0.0;
+  int steps = 0;
+  Eigen::Matrix<double, 6, 1> base;
+};
+
+/// Runs `trials` trials of `n` control steps from reset with policy(k, plant).
+template <class Plant, class Policy>
+Result timeTrials(Plant& plant, int trials, int n, Policy&& policy) {
+  Result r;
+  double wall = 0.0;
+  for (int t = 0; t < trials; ++t) {
+    (void)plant.reset();
+    const int s0 = plant.integrator().getNumStepsTaken();
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < n; ++k) {
+      policy(k, plant);
+      if (!plant.advance()) break;
+    }
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.steps = plant.integrator().getNumStepsTaken() - s0;
+  }
+  r.rtf = trials * n * plant.options().controlStep / wall;
+  r.base = plant.basePose();
+  return r;
+}
+
+void print(const char* name, const Result& r) {
+  std::printf("%-44s RTF %7.1f  steps/10s %6d  base x %.4f z %.4f pitch %.4f\n", name, r.rtf,
+              r.steps, r.base[0], r.base[2], r.base[4]);
+}
+
+SagittalHumanoidOptions sagittalOptions(PlantIntegrator integ, double acc, double vt) {
+  SagittalHumanoidOptions o;
+  o.plant.chair = ChairSeat::fromModel(readUrdf(AEGSBFN_MODEL_DIR "/hoap1/chair.urdf"));
+  o.plant.integrator = integ;
+  o.plant.accuracy = acc;
+  o.plant.contact.transitionVelocity = vt;
+  return o;
+}
+
+/// Scripted stand-up attempt: lean (hip to -2.0 rad, ankle -0.44) over 1 s,
+/// then extend over 2 s, 5 s in total.
+Eigen::Vector3d standUpTarget(int k, const Eigen::Vector3d& seated) {
+  const double t = (k + 1) * 0.01;
+  const double a = std::clamp(t, 0.0, 1.0), b = std::clamp((t - 1.0) / 2.0, 0.0, 1.0);
+  const Eigen::Vector3d lean(-2.0, seated[1], -0.44);
+  return (1 - b) * ((1 - a) * seated + a * lean);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  const int trials = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
+  const RobotModel model = readUrdf(AEGSBFN_MODEL_DIR "/hoap1/hoap1.urdf");
+
+  // ---- sagittal: integrators and friction transition velocity
+  struct Variant { const char* name; PlantIntegrator integ; double acc, vt; };
+  const Variant variants[] = {
+      {"SE-Euler2 1e-2 vt 0.03 (default)", PlantIntegrator::SemiExplicitEuler2, 1e-2, 0.03},
+      {"SE-Euler2 1e-2 vt 0.05", PlantIntegrator::SemiExplicitEuler2, 1e-2, 0.05},
+      {"SE-Euler2 1e-2 vt 0.01", PlantIntegrator::SemiExplicitEuler2, 1e-2, 0.01},
+      {"RK-Merson 1e-3 vt 0.03", PlantIntegrator::RungeKuttaMerson, 1e-3, 0.03},
+      {"RK3 1e-2 vt 0.03", PlantIntegrator::RungeKutta3, 1e-2, 0.03},
+  };
+  for (const Variant& v : variants) {
+    SagittalHumanoid plant(model, sagittalOptions(v.integ, v.acc, v.vt));
+    const Eigen::Vector3d seated = plant.sagittalOptions().initialAngles;
+    std::printf("-- sagittal %s\n", v.name);
+    print("  hold (constant targets)", timeTrials(plant, trials, 1000, [&](int, auto& p) { (void)p.setTargets(seated); }));
+    std::mt19937_64 rng(1);
+    Eigen::Vector3d t = seated;
+    const Eigen::VectorXd lo = plant.lowerLimits(), hi = plant.upperLimits();
+    print("  random walk +-0.02 rad/step within +-0.5", timeTrials(plant, trials, 1000, [&](int k, auto& p) {
+      if (k == 0) t = seated;
+      std::uniform_real_distribution<double> u(-0.02, 0.02);
+      for (int i = 0; i < 3; ++i)
+        t[i] = std::clamp(std::clamp(t[i] + u(rng), seated[i] - 0.5, seated[i] + 0.5), lo[i], hi[i]);
+      (void)p.setTargets(t);
+    }));
+    print("  push 30 N at the head, 1.0-1.3 s", timeTrials(plant, trials, 1000, [&](int k, auto& p) {
+      if (k == 100) p.setPush(0, Eigen::Vector3d(0, 0, 0.2125), Eigen::Vector3d(30, 0, 0));
+      if (k == 130) p.clearPush();
+      (void)p.setTargets(seated);
+    }));
+    print("  scripted stand-up attempt (5 s)", timeTrials(plant, trials, 500, [&](int k, auto& p) {
+      (void)p.setTargets(standUpTarget(k, seated));
+    }));
+  }
+
+  // ---- accuracy: default vs a 1e-5 RK-Merson reference (push and stand-up)
+  {
+    SagittalHumanoid fast(model, sagittalOptions(PlantIntegrator::SemiExplicitEuler2, 1e-2, 0.03));
+    SagittalHumanoid ref(model, sagittalOptions(PlantIntegrator::RungeKuttaMerson, 1e-5, 0.03));
+    for (int scenario = 0; scenario < 2; ++scenario) {
+      Eigen::Vector2d endHip[2];
+      double endPitch[2];
+      SagittalHumanoid* plants[2] = {&fast, &ref};
+      for (int i = 0; i < 2; ++i) {
+        SagittalHumanoid& p = *plants[i];
+        (void)p.reset();
+        const Eigen::Vector3d seated = p.sagittalOptions().initialAngles;
+        for (int k = 0; k < 500; ++k) {
+          if (scenario == 0 && k == 100) p.setPush(0, Eigen::Vector3d(0, 0, 0.2125), Eigen::Vector3d(30, 0, 0));
+          if (scenario == 0 && k == 130) p.clearPush();
+          (void)p.setTargets(scenario == 0 ? seated : standUpTarget(k, seated));
+          (void)p.advance();
+        }
+        const SagittalObservation o = p.observe();
+        endHip[i] = o.hip;
+        endPitch[i] = o.trunkPitch;
+      }
+      std::printf("accuracy %-10s SE-Euler2 1e-2 vs RKM 1e-5: end hip %.4f,%.4f vs %.4f,%.4f m (|d| %.2e m), pitch %.4f vs %.4f rad\n",
+                  scenario == 0 ? "push" : "stand-up", endHip[0].x(), endHip[0].y(), endHip[1].x(),
+                  endHip[1].y(), (endHip[0] - endHip[1]).norm(), endPitch[0], endPitch[1]);
+    }
+  }
+
+  // ---- 3-D 20-DOF
+  {
+    HumanoidPlant plant(model);
+    Eigen::VectorXd q0;
+    plant.targets(q0);
+    std::printf("-- 3-D 20 DOF, SE-Euler2 1e-2, vt 0.05\n");
+    print("  stand (constant targets)", timeTrials(plant, trials, 1000, [&](int, auto& p) { (void)p.setTargets(q0); }));
+    Eigen::VectorXd q = q0;
+    const Eigen::VectorXd lo = plant.lowerLimits(), hi = plant.upperLimits();
+    print("  sway: hip/ankle roll +-0.04 rad at 0.5 Hz", timeTrials(plant, trials, 1000, [&](int k, auto& p) {
+      const double s = 0.04 * std::sin(2 * 3.141592653589793 * 0.5 * (k + 1) * 0.01);
+      q = q0;
+      for (Index i = 0; i < p.numJoints(); ++i) {
+        const std::string& n = p.jointNames()[static_cast<std::size_t>(i)];
+        if (n.find("hip_roll") != std::string::npos) q[i] = std::clamp(q0[i] + s, lo[i], hi[i]);
+        if (n.find("ankle_roll") != std::string::npos) q[i] = std::clamp(q0[i] - s, lo[i], hi[i]);
+      }
+      (void)p.setTargets(q);
+    }));
+    std::mt19937_64 rng(2);
+    print("  random walk +-0.005 rad/step within +-0.05", timeTrials(plant, trials, 1000, [&](int k, auto& p) {
+      if (k == 0) q = q0;
+      std::uniform_real_distribution<double> u(-0.005, 0.005);
+      for (Index i = 0; i < q.size(); ++i)
+        q[i] = std::clamp(std::clamp(q[i] + u(rng), q0[i] - 0.05, q0[i] + 0.05), lo[i], hi[i]);
+      (void)p.setTargets(q);
+    }));
+  }
+  return 0;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "bench_plant: %s\n", e.what());
+  return 1;
+}
