@@ -1,3 +1,7 @@
 aegsbfn_add_test(test_kinematics
   SOURCES test_serial_chain.cpp test_singularity_robust_inverse.cpp test_position_ik_solver.cpp
   LABELS unit kinematics)
+# EIGEN_RUNTIME_NO_MALLOC changes Eigen's inline functions: its own executable.
+aegsbfn_add_test(test_kinematics_no_malloc
+  SOURCES test_kinematics_no_malloc.cpp
+  LABELS unit kinematics)
