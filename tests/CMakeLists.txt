@@ -17,15 +17,20 @@ function(aegsbfn_add_test name)
     AEGSBFN_MODEL_DIR="${AEGSBFN_MODEL_DIR}"
     AEGSBFN_TEST_DATA_DIR="${CMAKE_CURRENT_FUNCTION_LIST_DIR}/data"
     AEGSBFN_PROJECT_VERSION="${PROJECT_VERSION}")
+  # Catch's test discovery passes properties through a flattened list, so a
+  # test can carry only one label: the given labels are joined with '-'
+  # ("unit-simbody"). ctest -L/-LE match labels as regular expressions, so
+  # `-L simbody` and `-LE long` still select by any part.
   set(labels unit)
   if(ARG_LABELS)
     set(labels ${ARG_LABELS})
   endif()
-  catch_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+  list(JOIN labels "-" label)
+  catch_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${label}")
 endfunction()
 
 add_subdirectory(core)
-foreach(area network growth learning io kinematics hardware simbody examples packaging)
+foreach(area network growth learning io kinematics hardware simbody examples tools packaging)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

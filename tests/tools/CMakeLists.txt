@@ -2,7 +2,6 @@
 # of run folders is tests/data/runs/ (made by make_fixture.sh). The program
 # tests run the built aegsbfn-plot and aegsbfn-aggregate, so they need the
 # examples.
-set_property(GLOBAL PROPERTY AEGSBFN_TOOLS_TESTS_ADDED ON)
 if(NOT AEGSBFN_BUILD_EXAMPLES)
   return()
 endif()
