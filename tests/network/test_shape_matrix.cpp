@@ -31,8 +31,9 @@ TEMPLATE_LIST_TEST_CASE("ShapeMatrix applies diagonal and full M exactly as M x"
   CHECK(f.isDiagonal() == (n == 1));
   f.apply(x, out);
   const VectorX<Scalar> expected = MatrixX<Scalar>(f.matrix()) * x;
-  CHECK((VectorX<Scalar>(out) - expected).norm() <=
-        Tolerance<Scalar>::relative * (1 + expected.norm()));
+  for (Index k = 0; k < n; ++k)
+    CHECK(std::abs(double(out(k)) - double(expected(k))) <=
+          Tolerance<Scalar>::relative * (1 + std::abs(double(expected(k)))));
 
   // A full M that happens to be diagonal is recognized as such.
   const Shape fd = Shape::full(MatrixX<Scalar>(entries.asDiagonal()));
