@@ -1,11 +1,13 @@
 // aegsbfn/kinematics/position_ik_solver.hpp - iterative inverse kinematics of
 // a chain's tip position with the singularity-robust inverse, eqs. (17)-(19).
 //
-// Each iteration computes the position error e = p* - p_tip(q), takes a task
-// step dP = e (shortened to at most maxTaskStep), the joint step
-// dtheta = J^T (J J^T + k_s I)^-1 dP of eq. (18) with the damping of eq. (19),
-// shortens it to at most maxJointStep per joint, and updates
-// q <- clamp(q + dtheta) as in eq. (17)'s theta(t+1) = theta(t) + dtheta.
+// Eq. (17) resolves a coordinate change dP into a joint change,
+// dtheta = J(theta)^-1 dP; eq. (18) replaces J^-1 where J is not square or
+// near-singular. Each iteration here computes the position error
+// e = p* - p_tip(q), takes dP = e (shortened to at most maxTaskStep), the
+// joint step dtheta = J^T (J J^T + k_s I)^-1 dP of eq. (18) with the damping
+// of eq. (19), shortens it to at most maxJointStep per joint, and updates
+// q <- clamp(q + dtheta).
 // A joint resting on a limit whose step points outward is taken out of that
 // iteration (its Jacobian column is zeroed and the step recomputed), so the
 // other joints take over its share.
