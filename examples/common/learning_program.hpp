@@ -13,20 +13,34 @@
 //     void declare(ParameterTable&);           // its task.* and noise.* keys
 //     TaskType makeTask() const;               // validates the task params
 //     Noise makeNoise(double dt) const;        // validates the noise params
-//     // optional: void addFlags(CLI::App&);   // extra flags (e.g. --replay)
+//     // optional hooks, used when present:
+//     void addFlags(CLI::App&);                // extra flags (e.g. --replay)
+//     std::optional<int> beforeTraining(Agent&, TaskType&,
+//         const std::optional<std::filesystem::path>& out);  // e.g. a replay
+//         // instead of training: a value is the exit status, nothing is trained
+//     void afterTrial(Agent&, TaskType&, const TrialStats&,
+//         const std::optional<std::filesystem::path>& out);  // e.g. trajectories
+//     void addSummary(JsonObject&, const TaskType&);        // extra summary keys
 //   };
 // and main() is `return runLearningProgram<Setup>(argc, argv);`.
 //
 // Flags: --seed, --trials, --growth ae|a|none, --config FILE.yaml, --out DIR,
-// --progress, --eval N, --help (which lists every config key with its
-// current default). Flags override the config file. Everything (flags, the
+// --progress, --eval N, --checkpoint-every N, --resume FILE, --help (which
+// lists every config key with its current default). Flags override the config file. Everything (flags, the
 // config file, the task's, the agent's and the noise's parameters) is
 // validated before --out is created; a bad flag or config exits with status
 // 2 and a message, an error during the run with status 1.
 //
 // Outputs in --out: config.yaml (the resolved parameters: rerunning with
 // `--config config.yaml` repeats the run), monitor.csv (one row per trial),
-// summary.json (at the end; see writeSummary below for the fields).
+// summary.json (at the end; see runWith below for the fields),
+// checkpoints/checkpoint-<trial>.aegc (aegsbfn::io agent checkpoints: every
+// --checkpoint-every trials and after the last trial; the newest 5 are kept).
+// --resume FILE --out DIR continues the run in DIR from the checkpoint FILE:
+// monitor.csv is cut back to the checkpoint's trial and appended to, and the
+// run goes on until run.trials trials in all (--trials counts the whole run),
+// repeating exactly the rows an uninterrupted run writes (except the wall
+// clock column t).
 // Seeds: the agent's stream is RandomStream(seed); trial k starts from
 // train()'s reset stream for (seed, k); greedy evaluation episode k from
 // RandomStream(seed, kEvalStream).split(k), so evaluation never replays a
@@ -53,6 +67,10 @@
 #include "aegsbfn/growth/a_gsbfn.hpp"
 #include "aegsbfn/growth/ae_gsbfn.hpp"
 #include "aegsbfn/growth/no_growth.hpp"
+#include "aegsbfn/io/agent_checkpoint.hpp"
+#include "aegsbfn/io/checkpoint_directory.hpp"
+#include "aegsbfn/io/monitor_reader.hpp"
+#include "aegsbfn/io/monitor_writer.hpp"
 #include "aegsbfn/learning/actor_critic.hpp"
 #include "aegsbfn/learning/train.hpp"
 #include "common/parameter_table.hpp"
@@ -259,11 +277,27 @@ EvalResult evaluateGreedy(Agent& agent, T& task, std::int64_t n, std::uint64_t s
   return r;
 }
 
+/// Checkpoint and resume settings (--checkpoint-every, --resume).
+struct CheckpointConfig {
+  std::int64_t every = 0;            ///< trials between checkpoints (0: only the last)
+  std::optional<std::string> resume; ///< checkpoint file to continue from
+};
+
+/// Fraction of successes among the last n entries (NaN when empty).
+inline double successRateOfLast(const std::vector<bool>& history, std::size_t n) {
+  if (history.empty()) return std::nan("");
+  const std::size_t k = std::min(n, history.size());
+  std::size_t ok = 0;
+  for (std::size_t i = history.size() - k; i < history.size(); ++i) ok += history[i] ? 1 : 0;
+  return double(ok) / double(k);
+}
+
 namespace detail {
 
 template <class Setup, class AG, class CG>
 int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
-            const std::optional<std::string>& outDir, bool progress) {
+            const std::optional<std::string>& outDir, bool progress,
+            const CheckpointConfig& ckpt) {
   using Agent = AgentFor<Setup, AG, CG>;
   // Validation: everything is built before anything is written.
   typename Setup::TaskType task = [&] {
@@ -277,16 +311,37 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
   if (run.trials < 0) throw UsageError("run.trials must be >= 0, got " + std::to_string(run.trials));
   if (run.evalEpisodes < 0)
     throw UsageError("run.eval must be >= 0, got " + std::to_string(run.evalEpisodes));
+  if (ckpt.every < 0)
+    throw UsageError("--checkpoint-every must be >= 0, got " + std::to_string(ckpt.every));
+  if (ckpt.resume && !outDir)
+    throw UsageError("--resume needs --out, the folder of the run to continue");
   std::filesystem::path out;
   if (outDir) {
     out = *outDir;
     std::error_code ec;
     if (std::filesystem::exists(out, ec) && !std::filesystem::is_directory(out, ec))
       throw UsageError("--out " + out.string() + " exists and is not a folder");
-    for (const char* f : {"monitor.csv", "summary.json", "config.yaml"})
-      if (std::filesystem::exists(out / f, ec))
-        throw UsageError("--out " + out.string() + " already holds a run (" + f +
-                         "); choose a new folder");
+    if (ckpt.resume) {
+      if (!std::filesystem::exists(out / "monitor.csv", ec))
+        throw UsageError("--resume: --out " + out.string() + " holds no monitor.csv to continue");
+    } else {
+      for (const char* f : {"monitor.csv", "summary.json", "config.yaml"})
+        if (std::filesystem::exists(out / f, ec))
+          throw UsageError("--out " + out.string() + " already holds a run (" + f +
+                           "); choose a new folder");
+    }
+  }
+  if (ckpt.resume) {
+    try {
+      io::loadAgentCheckpoint(*ckpt.resume, agent);
+    } catch (const std::exception& e) {
+      throw UsageError("--resume " + *ckpt.resume + ": " + e.what());
+    }
+  }
+  if constexpr (requires { setup.beforeTraining(agent, task, std::optional<std::filesystem::path>{}); }) {
+    const std::optional<int> status = setup.beforeTraining(
+        agent, task, outDir ? std::optional<std::filesystem::path>(out) : std::nullopt);
+    if (status) return *status;
   }
 
   const std::string taskName = [&] {
@@ -297,28 +352,51 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
   }();
 
   // Outputs.
-  std::optional<MonitorFile> monitor;
-  if (outDir) {
+  std::optional<io::MonitorWriter> monitor;
+  std::optional<std::uint64_t> firstSuccess;
+  std::int64_t successes = 0;
+  std::vector<bool> history;  // success of every trial of the run
+  const std::uint64_t done = agent.counters().trials;
+  if (outDir && ckpt.resume) {
+    const io::MonitorLog kept = io::truncateMonitor(out / "monitor.csv", done);
+    if (kept.rows.size() != done)
+      throw UsageError("--resume: " + (out / "monitor.csv").string() + " holds " +
+                       std::to_string(kept.rows.size()) + " rows up to trial " +
+                       std::to_string(done) + ", expected one per trial");
+    for (const io::MonitorRow& r : kept.rows) {
+      history.push_back(r.success);
+      if (r.success) {
+        ++successes;
+        if (!firstSuccess) firstSuccess = r.trial;
+      }
+    }
+    monitor.emplace(io::MonitorWriter::append(out / "monitor.csv", kept.tStart));
+  } else if (outDir) {
     std::filesystem::create_directories(out);
     writeTextAtomically(out / "config.yaml", table.toYaml());
     monitor.emplace(out / "monitor.csv", taskName);
   }
+  std::optional<io::CheckpointDirectory> checkpoints;
+  if (outDir) checkpoints.emplace(out / "checkpoints");
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
 
   ProgressDisplay display(std::int64_t(agent.counters().trials), run.trials, progress);
-  std::optional<std::uint64_t> firstSuccess;
-  std::int64_t successes = 0;
+  auto saveCheckpoint = [&] {
+    if (checkpoints)
+      checkpoints->save(agent.counters().trials, io::encodeAgentCheckpoint(agent, elapsed()));
+  };
   auto onTrial = [&](const TrialStats& s) {
     const bool ok = s.success.value_or(false);
+    history.push_back(ok);
     if (ok) {
       ++successes;
       if (!firstSuccess) firstSuccess = s.trial + 1;
     }
     if (monitor) {
-      MonitorLine row;
+      io::MonitorRow row;
       row.r = s.trialReturn;
       row.l = s.length;
       row.t = monitor->elapsed();
@@ -330,13 +408,20 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
       row.eliminations = s.eliminations;
       monitor->write(row);
     }
+    if constexpr (requires { setup.afterTrial(agent, task, s, std::optional<std::filesystem::path>{}); })
+      setup.afterTrial(agent, task, s,
+                       outDir ? std::optional<std::filesystem::path>(out) : std::nullopt);
+    if (ckpt.every > 0 && (s.trial + 1) % std::uint64_t(ckpt.every) == 0 &&
+        std::int64_t(s.trial + 1) < run.trials)
+      saveCheckpoint();
     display.update(std::int64_t(s.trial), s.trialReturn, ok, s.actorUnits, s.criticUnits,
                    elapsed());
   };
   TrainOptions options;
-  options.trials = run.trials;
+  options.trials = std::max<std::int64_t>(0, run.trials - std::int64_t(done));
   options.seed = run.seed;
   train(agent, task, options, onTrial);
+  saveCheckpoint();
   const EvalResult eval = evaluateGreedy(agent, task, run.evalEpisodes, run.seed);
   const double wall = elapsed();
 
@@ -350,6 +435,7 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
       .add("first_success_trial",
            firstSuccess ? std::optional<unsigned long long>(*firstSuccess) : std::nullopt)
       .add("successes", static_cast<long long>(successes))
+      .add("success_rate_last_100", successRateOfLast(history, 100))
       .add("eval_episodes", static_cast<long long>(eval.episodes))
       .add("eval_mean_return", eval.meanReturn)
       .add("eval_std_return", eval.stdReturn)
@@ -366,6 +452,7 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
            static_cast<unsigned long long>(agent.criticGrowth().counters().eliminations))
       .add("skipped_updates", static_cast<unsigned long long>(agent.counters().skippedUpdates))
       .add("wall_seconds", wall);
+  if constexpr (requires { setup.addSummary(summary, task); }) setup.addSummary(summary, task);
   if (outDir) writeTextAtomically(out / "summary.json", summary.text());
   std::cout << summary.text();
   return 0;
@@ -389,6 +476,7 @@ int runLearningProgram(int argc, char** argv, Setup setup = {}) {
     std::optional<std::int64_t> trials, evalEpisodes;
     std::optional<std::string> growth, configPath, outDir;
     bool progress = false;
+    CheckpointConfig ckpt;
     app.add_option("--seed", seed, "root seed of every random stream (run.seed)");
     app.add_option("--trials", trials, "number of learning trials (run.trials)")
         ->check(CLI::NonNegativeNumber);
@@ -409,6 +497,14 @@ int runLearningProgram(int argc, char** argv, Setup setup = {}) {
     app.add_option("--eval", evalEpisodes,
                    "greedy evaluation episodes after learning (run.eval), from their own seeds")
         ->check(CLI::NonNegativeNumber);
+    app.add_option("--checkpoint-every", ckpt.every,
+                   "save an agent checkpoint into OUT/checkpoints every N trials (0: only after "
+                   "the last trial; the newest 5 are kept)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--resume", ckpt.resume,
+                   "continue the run in --out from this checkpoint (same config: pass --config "
+                   "OUT/config.yaml); --trials counts the whole run")
+        ->check(CLI::ExistingFile);
     if constexpr (requires { setup.addFlags(app); }) setup.addFlags(app);
     app.footer("Config keys (YAML sections agent, run, task, noise) with their defaults:\n" +
                table.describe());
@@ -434,11 +530,11 @@ int runLearningProgram(int argc, char** argv, Setup setup = {}) {
 
     if (run.growth == "ae")
       return detail::runWith<Setup, AeGsbfnGrowth, AeGsbfnGrowth>(setup, table, run, outDir,
-                                                                  progress);
+                                                                  progress, ckpt);
     if (run.growth == "a")
       return detail::runWith<Setup, AGsbfnGrowth, AGsbfnGrowth>(setup, table, run, outDir,
-                                                                progress);
-    return detail::runWith<Setup, NoGrowth, NoGrowth>(setup, table, run, outDir, progress);
+                                                                progress, ckpt);
+    return detail::runWith<Setup, NoGrowth, NoGrowth>(setup, table, run, outDir, progress, ckpt);
   } catch (const UsageError& e) {
     std::cerr << Setup::program << ": " << e.what() << "\n";
     return 2;

@@ -1,6 +1,6 @@
 // examples/common/run_outputs.hpp - the files a learning program writes into
-// its --out folder: monitor.csv (Stable-Baselines3 Monitor format, one row
-// per trial, flushed per row), config.yaml and summary.json (each replaced
+// its --out folder besides monitor.csv (aegsbfn::io::MonitorWriter) and the
+// checkpoints (aegsbfn::io): config.yaml and summary.json (each replaced
 // atomically: written to a temporary file in the same folder, fsync'ed,
 // renamed, folder fsync'ed, so a reader never sees half a file).
 //
@@ -85,67 +85,6 @@ inline void writeTextAtomically(const std::filesystem::path& path, std::string_v
     ::close(dfd);
   }
 }
-
-/// One monitor.csv row (SB3's r, l, t, then this project's columns).
-struct MonitorLine {
-  double r = 0.0;
-  long long l = 0;
-  double t = 0.0;
-  unsigned long long trial = 0;  ///< 1-based trial number
-  bool success = false;
-  long long actorUnits = 0;
-  long long criticUnits = 0;
-  unsigned long long allocations = 0;
-  unsigned long long eliminations = 0;
-};
-
-/// Appends rows to monitor.csv, flushing each one.
-class MonitorFile {
- public:
-  static constexpr std::string_view header =
-      "r,l,t,trial,success,actor_units,critic_units,allocations,eliminations";
-
-  /// Creates path with the '#' JSON line (t_start, env_id) and the header.
-  MonitorFile(const std::filesystem::path& path, std::string_view envId) : path_(path) {
-    using namespace std::chrono;
-    tStart_ = duration<double>(system_clock::now().time_since_epoch()).count();
-    file_ = std::fopen(path.c_str(), "wb");
-    if (!file_)
-      throw std::system_error(errno, std::generic_category(), "cannot create '" + path.string() + "'");
-    put("#{\"t_start\": " + jsonNumber(tStart_) + ", \"env_id\": " + jsonString(envId) + "}");
-    put(std::string(header));
-  }
-  MonitorFile(const MonitorFile&) = delete;
-  MonitorFile& operator=(const MonitorFile&) = delete;
-  ~MonitorFile() {
-    if (file_) std::fclose(file_);
-  }
-
-  void write(const MonitorLine& row) {
-    put(jsonNumber(row.r) + "," + std::to_string(row.l) + "," + jsonNumber(row.t) + "," +
-        std::to_string(row.trial) + (row.success ? ",1," : ",0,") + std::to_string(row.actorUnits) +
-        "," + std::to_string(row.criticUnits) + "," + std::to_string(row.allocations) + "," +
-        std::to_string(row.eliminations));
-  }
-
-  /// Seconds since t_start.
-  [[nodiscard]] double elapsed() const {
-    using namespace std::chrono;
-    return duration<double>(system_clock::now().time_since_epoch()).count() - tStart_;
-  }
-
- private:
-  void put(const std::string& line) {
-    if (std::fputs(line.c_str(), file_) < 0 || std::fputc('\n', file_) == EOF ||
-        std::fflush(file_) != 0)
-      throw std::system_error(errno ? errno : EIO, std::generic_category(),
-                              "cannot write '" + path_.string() + "'");
-  }
-
-  std::filesystem::path path_;
-  std::FILE* file_ = nullptr;
-  double tStart_ = 0.0;
-};
 
 /// A flat JSON object built field by field, in insertion order.
 class JsonObject {

@@ -1,0 +1,9 @@
+# The stand-up experiment (the paper's §4.1): aegsbfn-standup and the
+# repetition runner aegsbfn-standup-runs. Needs the Simbody bridge.
+if(NOT TARGET aegsbfn::simbody)
+  return()
+endif()
+
+add_executable(aegsbfn-standup standup.cpp)
+target_link_libraries(aegsbfn-standup PRIVATE aegsbfn_examples_common aegsbfn::simbody aegsbfn_warnings)
+target_compile_definitions(aegsbfn-standup PRIVATE AEGSBFN_MODEL_DIR="${AEGSBFN_MODEL_DIR}")

@@ -1,0 +1,190 @@
+// aegsbfn-standup: the paper's first experiment (Kanoh & Itoh 2007, §4.1):
+// the sagittal HOAP-1 model learns to stand up from a chair with an
+// actor-critic over AE-GSBFN (or A-GSBFN, --growth a) networks.
+//
+// Defaults are the paper's parameters (ALGORITHM.md §5): gamma 0.9, alpha
+// 0.1, beta 0.02, lambda 0.6, dt 0.01 s, u_max = pi/36, M = diag(1, 0.57,
+// 1, 0.57, 1, 0.57, 1, 0.57) for actor and critic, delta_max 0.5, a_min 0.4,
+// T_add 1 s, eta 0.9, xi_max 5, T_erase 3 s. The chapter does not say which
+// exploration noise it used; this program uses low-pass-filtered Gaussian
+// noise (Morimoto & Doya), sigma 1.0 (pre-squash units), tau 0.1 s.
+// Task parameters and their readings: docs/standup.md.
+//
+// Extra outputs in --out: trajectory-trial-NNNNN.csv of the first successful
+// trial, of every --trajectory-every-th trial and of the last trial.
+// --replay CHECKPOINT runs one greedy trial of a saved agent, prints the
+// outcome, writes the trajectory CSV (--out, default replay.csv) and, with
+// --visualize, shows it in the Simbody visualizer.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <numbers>
+#include <optional>
+#include <string>
+
+#include "aegsbfn/io/agent_checkpoint.hpp"
+#include "aegsbfn/learning/low_pass_noise.hpp"
+#include "common/learning_program.hpp"
+#include "standup/standup_task.hpp"
+
+namespace {
+
+using aegsbfn::examples::AgentConfig;
+using aegsbfn::examples::JsonObject;
+using aegsbfn::examples::ParameterTable;
+using aegsbfn::examples::RunConfig;
+using aegsbfn::examples::StandUpOutcome;
+using aegsbfn::examples::StandUpTask;
+
+std::string trajectoryName(std::uint64_t trial) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "trajectory-trial-%05llu.csv", static_cast<unsigned long long>(trial));
+  return buf;
+}
+
+struct StandUpSetup {
+  using TaskType = StandUpTask;
+  using Noise = aegsbfn::LowPassNoise;
+  static constexpr int StateDim = 8;
+  static constexpr int ActionDim = 3;
+  static constexpr const char* program = "aegsbfn-standup";
+  static constexpr const char* summary =
+      "HOAP-1 (sagittal Simbody model) learns to stand up from a chair: actor-critic with "
+      "AE-GSBFN networks, the paper's first experiment (success: standing on the feet alone, "
+      "chest within 2 cm of l_stand, for the last 2 s of the 10 s trial).";
+
+  StandUpTask::Params task;
+  Noise::Params noise{.sigma = 1.0, .tau = 0.1, .dt = 0.01};
+  std::int64_t trajectoryEvery = 500;
+  AgentConfig agent = [] {
+    AgentConfig c;  // gamma, alpha, beta, lambda, dt and the growth defaults are the paper's
+    c.uMax = {std::numbers::pi / 36.0};
+    c.actorShape = {1.0, 0.57, 1.0, 0.57, 1.0, 0.57, 1.0, 0.57};
+    c.criticShape = c.actorShape;
+    c.gridLower = {-2.0, -3.0, 0.0, -3.0, -1.0, -3.0, -0.8, -3.0};
+    c.gridUpper = {0.0, 3.0, 2.0, 3.0, 0.2, 3.0, 1.4, 3.0};
+    c.gridCounts = {3, 3, 3, 3, 3, 3, 3, 3};
+    return c;
+  }();
+  RunConfig run = [] {
+    RunConfig r;
+    r.trials = 3000;
+    r.evalEpisodes = 1;
+    return r;
+  }();
+  std::optional<std::string> replay;
+  bool visualize = false;
+  std::optional<std::uint64_t> firstSuccess;
+
+  void declare(ParameterTable& t) {
+    t.add("task.dt", &task.dt, "control period, s (must equal agent.dt)");
+    t.add("task.trial_seconds", &task.trialSeconds, "trial length t_total, s");
+    t.add("task.u_max", &task.uMax, "largest servo-target change per step, rad (clip; = agent.u_max)");
+    t.add("task.start_angles", &task.startAngles,
+          "seated start: hip pitch, knee, ankle pitch, rad (feet drawn back by default)");
+    t.add("task.start_hip_x", &task.startHipX, "start x of the hip centre in the chair frame, m");
+    t.add("task.start_trunk_pitch", &task.startTrunkPitch, "start trunk pitch, rad (forward > 0)");
+    t.add("task.seat_height", &task.seatHeight, "seat-top height, m (0: chair.urdf's 0.108 m)");
+    t.add("task.l_stand", &task.lStand, "chest (chest_imu) height standing, m");
+    t.add("task.l_down", &task.lDown, "chest height fallen, m; below it the trial fails");
+    t.add("task.height_weight", &task.heightWeight,
+          "weight of the reward term -(l_stand - y) / (l_stand - l_down)");
+    t.add("task.fall_reward", &task.fallReward, "reward of the fall step");
+    t.add("task.max_forward_pitch", &task.maxForwardPitch, "trunk pitch above it is a fall, rad");
+    t.add("task.max_backward_pitch", &task.maxBackwardPitch,
+          "trunk pitch below minus it is a fall, rad");
+    t.add("task.success_tolerance", &task.successTolerance, "success: |y - l_stand| at the end, m");
+    t.add("task.balance_seconds", &task.balanceSeconds,
+          "success: standing on the feet alone for the last this many s");
+    t.add("task.trajectory_every", &trajectoryEvery,
+          "write the trajectory CSV of every Nth trial (0: none; first success and last always)");
+    t.add("noise.sigma", &noise.sigma, "low-pass noise: stationary sd, pre-squash units");
+    t.add("noise.tau", &noise.tau, "low-pass noise: filter time constant, s");
+  }
+
+  void addFlags(CLI::App& app) {
+    app.add_option("--replay", replay,
+                   "run one greedy trial of this agent checkpoint instead of learning; print the "
+                   "outcome and write its trajectory CSV (into --out, else ./replay.csv)")
+        ->check(CLI::ExistingFile);
+    app.add_flag("--visualize", visualize, "with --replay: show the trial in the Simbody visualizer");
+  }
+
+  [[nodiscard]] StandUpTask makeTask() const {
+    if (task.dt != agent.dt)
+      throw std::invalid_argument("task.dt = " + std::to_string(task.dt) +
+                                  " differs from agent.dt = " + std::to_string(agent.dt));
+    if (agent.uMax.size() != 1 || agent.uMax[0] != task.uMax)
+      throw std::invalid_argument("agent.u_max must be one value equal to task.u_max = " +
+                                  std::to_string(task.uMax));
+    if (trajectoryEvery < 0)
+      throw std::invalid_argument("task.trajectory_every must be >= 0, got " +
+                                  std::to_string(trajectoryEvery));
+    StandUpTask t(task);
+    t.setRecording(true);
+    return t;
+  }
+  [[nodiscard]] Noise makeNoise(double dt) const {
+    Noise::Params p = noise;
+    p.dt = dt;
+    return Noise(p);
+  }
+
+  template <class Agent>
+  std::optional<int> beforeTraining(Agent& a, StandUpTask& t,
+                                    const std::optional<std::filesystem::path>& out) {
+    if (!replay) {
+      if (visualize) throw aegsbfn::examples::UsageError("--visualize needs --replay");
+      return std::nullopt;
+    }
+    aegsbfn::io::loadAgentCheckpoint(*replay, a);
+    if (visualize && !t.plant().enableVisualizer())
+      std::cerr << program << ": visualizer unavailable (" << t.plant().visualizerFailure()
+                << "); running headless\n";
+    aegsbfn::RandomStream rng(run.seed, aegsbfn::examples::kEvalStream);
+    StandUpTask::State s = t.reset(rng);
+    double total = 0.0;
+    for (;;) {
+      const StandUpTask::Action u(a.greedyAction(s));
+      const auto tr = t.step(u);
+      total += tr.reward;
+      if (tr.terminal || tr.truncated) break;
+      s = tr.next;
+    }
+    std::filesystem::path csv = "replay.csv";
+    if (out) {
+      std::filesystem::create_directories(*out);
+      csv = *out / "replay.csv";
+    }
+    t.recording()->writeCsv(csv.string());
+    std::cout << "replay of " << *replay << " (" << a.counters().trials << " trials learned): "
+              << toString(t.outcome()) << " after " << double(t.steps()) * task.dt
+              << " s, return " << total << ", chest height " << t.observation().chestHeight
+              << " m; trajectory " << csv.string() << "\n";
+    return t.success() ? 0 : 3;
+  }
+
+  template <class Agent>
+  void afterTrial(Agent&, StandUpTask& t, const aegsbfn::TrialStats& s,
+                  const std::optional<std::filesystem::path>& out) {
+    const std::uint64_t trial = s.trial + 1;
+    const bool first = s.success.value_or(false) && !firstSuccess;
+    if (first) firstSuccess = trial;
+    if (!out) return;
+    const bool every = trajectoryEvery > 0 && trial % std::uint64_t(trajectoryEvery) == 0;
+    const bool last = std::int64_t(trial) == run.trials;
+    if (first || every || last || trial == 1) t.recording()->writeCsv((*out / trajectoryName(trial)).string());
+  }
+
+  void addSummary(JsonObject& j, const StandUpTask& t) const {
+    j.add("action_clips", static_cast<unsigned long long>(t.actionClips()))
+        .add("target_clamps", static_cast<unsigned long long>(t.targetClamps()))
+        .add("noise", "low-pass Gaussian");
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return aegsbfn::examples::runLearningProgram<StandUpSetup>(argc, argv);
+}

@@ -1,0 +1,305 @@
+// examples/standup/standup_task.hpp - StandUpTask, the paper's first
+// experiment (Kanoh & Itoh 2007, §4.1; ALGORITHM.md §5): the sagittal HOAP-1
+// plant (aegsbfn::SagittalHumanoid) seated on the chair learns to stand up.
+//
+// State (8-D, rad and rad/s): s = (hip pitch, its rate, knee, its rate,
+// ankle pitch, its rate, trunk pitch, its rate), the plant's joint encoders
+// and the chest IMU's pitch (forward lean > 0). Action (3-D, rad): the change
+// of the hip, knee and ankle servo targets in one control step, both legs
+// together; clipped to |u_j| <= uMax (pi/36, the paper's u_max), and the
+// targets clamped to the joint limits (both counted).
+//
+// Reward (a reading of the garbled eq. 16, see docs/standup.md):
+//   r(t) = -heightWeight * (lStand - y) / (lStand - lDown)   while running,
+//   r(t) = fallReward (-20)                                  on the fall step,
+// with y the chest height: the chest_imu frame above the floor (0.351 m when
+// standing straight with this model, so the paper's lStand = 0.35 m and
+// lDown = 0.20 m are kept as they are).
+//
+// Fall (terminal): a trunk, thigh or shank sphere touches the floor, or
+// y < lDown, or the trunk pitch leaves [-maxBackwardPitch, maxForwardPitch].
+// Time limit: trialSeconds (10 s) -> truncated (bootstraps).
+// Success (success() after the trial): the trial ran to its time limit
+// without a fall, and at its end the feet are on the floor, nothing is on the
+// seat, |y - lStand| <= successTolerance (0.02 m), and the robot has stood on
+// its feet alone (feet on the floor, nothing on the seat, no fall) for the
+// last balanceSeconds (2 s) without a break.
+//
+// Thread safety: one thread per object (the plant is not thread-safe).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "aegsbfn/core/assert.hpp"
+#include "aegsbfn/core/error.hpp"
+#include "aegsbfn/core/random.hpp"
+#include "aegsbfn/core/types.hpp"
+#include "aegsbfn/learning/task.hpp"
+#include "aegsbfn/simbody/sagittal_humanoid.hpp"
+#include "aegsbfn/simbody/trajectory_recorder.hpp"
+#include "aegsbfn/simbody/urdf_reader.hpp"
+
+namespace aegsbfn::examples {
+
+/// How a stand-up trial is going, or how it ended.
+enum class StandUpOutcome {
+  Running,    ///< not ended yet
+  Fell,       ///< terminal: fell (see the file comment)
+  Stood,      ///< reached the time limit and success() holds
+  TimedOut,   ///< reached the time limit without success
+  SimFailed,  ///< the plant failed to integrate a step (treated as a fall)
+};
+
+[[nodiscard]] constexpr const char* toString(StandUpOutcome o) noexcept {
+  switch (o) {
+    case StandUpOutcome::Running: return "running";
+    case StandUpOutcome::Fell: return "fell";
+    case StandUpOutcome::Stood: return "stood";
+    case StandUpOutcome::TimedOut: return "timed out";
+    case StandUpOutcome::SimFailed: return "simulation failure";
+  }
+  return "unknown";
+}
+
+/// Parameters of StandUpTask (config keys task.*; docs/standup.md).
+struct StandUpParams {
+  std::string robotUrdf = std::string(AEGSBFN_MODEL_DIR) + "/hoap1/hoap1.urdf";
+  std::string chairUrdf = std::string(AEGSBFN_MODEL_DIR) + "/hoap1/chair.urdf";
+  double dt = 0.01;             ///< control period, s (the plant's control step)
+  double trialSeconds = 10.0;   ///< t_total, s
+  double uMax = std::numbers::pi / 36.0;  ///< largest target change per step, rad
+  /// Seated start: hip pitch, knee, ankle pitch (rad). The feet are drawn
+  /// back (knee 110 deg, ankle -20 deg): with the shank vertical (knee 90
+  /// deg, ankle 0) no motion within the torque limits rises from the seat.
+  std::vector<double> startAngles{-std::numbers::pi / 2, 110.0 * std::numbers::pi / 180.0,
+                                  -20.0 * std::numbers::pi / 180.0};
+  double startHipX = -0.087;      ///< hip centre x in the chair frame, m
+  /// Seat-top height, m; 0 keeps the chair file's (0.108 m).
+  double seatHeight = 0.0;
+  double startTrunkPitch = 0.0;   ///< rad, forward > 0
+  double lStand = 0.35;           ///< chest height standing, m
+  double lDown = 0.20;            ///< chest height fallen, m (also a fall criterion)
+  double heightWeight = 1.0;      ///< weight of the chest-height term
+  double fallReward = -20.0;      ///< reward of the fall step
+  double maxForwardPitch = 1.4;   ///< rad; trunk pitch beyond it is a fall
+  double maxBackwardPitch = 0.8;  ///< rad; trunk pitch below minus it is a fall
+  double successTolerance = 0.02; ///< m, |y - lStand| at the end
+  double balanceSeconds = 2.0;    ///< s standing on the feet alone before the end
+
+  /// Throws std::invalid_argument listing every problem.
+  void validate() const {
+    ProblemList p("StandUpTask");
+    p.requirePositive("dt", dt);
+    p.requirePositive("trial_seconds", trialSeconds);
+    p.requirePositive("u_max", uMax);
+    if (startAngles.size() != 3)
+      p.add("start_angles must hold 3 angles (hip, knee, ankle), got ", startAngles.size());
+    for (double a : startAngles)
+      if (!std::isfinite(a)) p.add("start_angles must be finite, got ", a);
+    if (!(seatHeight >= 0.0 && std::isfinite(seatHeight)))
+      p.add("seat_height must be finite and >= 0 (0: the chair file's), got ", seatHeight);
+    if (!std::isfinite(startHipX)) p.add("start_hip_x must be finite, got ", startHipX);
+    if (!std::isfinite(startTrunkPitch))
+      p.add("start_trunk_pitch must be finite, got ", startTrunkPitch);
+    p.requirePositive("l_down", lDown);
+    if (!(lStand > lDown && std::isfinite(lStand)))
+      p.add("l_stand must be finite and > l_down = ", lDown, ", got ", lStand);
+    if (!std::isfinite(heightWeight)) p.add("height_weight must be finite, got ", heightWeight);
+    if (!std::isfinite(fallReward)) p.add("fall_reward must be finite, got ", fallReward);
+    p.requirePositive("max_forward_pitch", maxForwardPitch);
+    p.requirePositive("max_backward_pitch", maxBackwardPitch);
+    p.requirePositive("success_tolerance", successTolerance);
+    if (!(balanceSeconds >= 0.0 && balanceSeconds <= trialSeconds))
+      p.add("balance_seconds must be in [0, trial_seconds = ", trialSeconds, "], got ",
+            balanceSeconds);
+    p.throwIfAny();
+  }
+};
+
+class StandUpTask {
+ public:
+  using State = Vector<double, 8>;
+  using Action = Vector<double, 3>;
+
+  using Params = StandUpParams;
+
+  explicit StandUpTask(Params params = {}) : params_(validated(std::move(params))) {
+    SagittalHumanoidOptions o;
+    o.plant.controlStep = params_.dt;
+    o.plant.chair = ChairSeat::fromModel(readUrdf(params_.chairUrdf));
+    if (params_.seatHeight > 0.0) o.plant.chair.height = params_.seatHeight;
+    o.initialAngles = Eigen::Vector3d(params_.startAngles[0], params_.startAngles[1],
+                                      params_.startAngles[2]);
+    o.initialHipX = params_.startHipX;
+    o.initialTrunkPitch = params_.startTrunkPitch;
+    plant_ = std::make_unique<SagittalHumanoid>(readUrdf(params_.robotUrdf), std::move(o));
+    const Eigen::VectorXd& lo = plant_->lowerLimits();
+    const Eigen::VectorXd& hi = plant_->upperLimits();
+    lower_ = lo.head<3>();
+    upper_ = hi.head<3>();
+    for (Index j = 0; j < 3; ++j)
+      if (!(params_.startAngles[std::size_t(j)] >= lower_[j] &&
+            params_.startAngles[std::size_t(j)] <= upper_[j]))
+        throwInvalidArgument("StandUpTask", "start_angles[", j, "] = ",
+                             params_.startAngles[std::size_t(j)], " rad is outside the joint's range [",
+                             lower_[j], ", ", upper_[j], "]");
+    maxSteps_ = static_cast<std::int64_t>(std::llround(params_.trialSeconds / params_.dt));
+    balanceSteps_ = static_cast<std::int64_t>(std::llround(params_.balanceSeconds / params_.dt));
+    restart();
+  }
+
+  /// The start is deterministic (the seated, settled state); rng is unused.
+  State reset(RandomStream& /*rng*/) {
+    restart();
+    return state_;
+  }
+
+  Transition<State> step(const Action& action) {
+    AEGSBFN_ASSERT(outcome_ == StandUpOutcome::Running, "StandUpTask::step after the trial ended");
+    Eigen::Vector3d u;
+    for (Index j = 0; j < 3; ++j) {
+      u[j] = std::clamp(action[j], -params_.uMax, params_.uMax);
+      if (u[j] != action[j]) ++actionClips_;
+      const double t = targets_[j] + u[j];
+      targets_[j] = std::clamp(t, lower_[j], upper_[j]);
+      if (targets_[j] != t) ++targetClamps_;
+    }
+    const HardwareStatus st = plant_->step(targets_);
+    ++steps_;
+    Transition<State> tr;
+    if (!st) {
+      outcome_ = StandUpOutcome::SimFailed;
+      failure_ = st.detail;
+      tr.next = state_;
+      tr.reward = params_.fallReward;
+      tr.terminal = true;
+      return tr;
+    }
+    obs_ = plant_->observe();
+    state_ = stateOf(obs_);
+    if (recorder_) recorder_->record(*plant_);
+    tr.next = state_;
+    if (isFall(obs_)) {
+      outcome_ = StandUpOutcome::Fell;
+      tr.reward = params_.fallReward;
+      tr.terminal = true;
+      return tr;
+    }
+    standingSteps_ = onFeetAlone(obs_) ? standingSteps_ + 1 : 0;
+    tr.reward = heightReward(obs_.chestHeight);
+    if (steps_ >= maxSteps_) {
+      tr.truncated = true;
+      outcome_ = standsAtEnd() ? StandUpOutcome::Stood : StandUpOutcome::TimedOut;
+    }
+    return tr;
+  }
+
+  /// The trial that just ended succeeded (see the file comment).
+  [[nodiscard]] bool success() const noexcept { return outcome_ == StandUpOutcome::Stood; }
+  [[nodiscard]] std::string name() const { return "HOAP1-StandUp"; }
+
+  /// The height term of the reward at chest height y (m).
+  [[nodiscard]] double heightReward(double y) const noexcept {
+    return -params_.heightWeight * (params_.lStand - y) / (params_.lStand - params_.lDown);
+  }
+  /// The fall test on one observation.
+  [[nodiscard]] bool isFall(const SagittalObservation& o) const noexcept {
+    return o.otherOnFloor || o.chestHeight < params_.lDown ||
+           o.trunkPitch > params_.maxForwardPitch || o.trunkPitch < -params_.maxBackwardPitch;
+  }
+  /// Standing on the feet alone: feet on the floor, nothing on the seat or
+  /// on the floor but the feet.
+  [[nodiscard]] static bool onFeetAlone(const SagittalObservation& o) noexcept {
+    return o.feetOnFloor && !o.onSeat && !o.otherOnFloor;
+  }
+  /// The state vector of an observation.
+  [[nodiscard]] static State stateOf(const SagittalObservation& o) {
+    State s;
+    s << o.angles[0], o.rates[0], o.angles[1], o.rates[1], o.angles[2], o.rates[2], o.trunkPitch,
+        o.trunkPitchRate;
+    return s;
+  }
+
+  /// Records every instant of each trial from the next reset on (TrajectoryRecorder
+  /// columns: t, base pose, joint angles, contact flags); off: no recording.
+  void setRecording(bool on) {
+    if (on && !recorder_) recorder_.emplace(*plant_, std::size_t(maxSteps_ + 1));
+    if (!on) recorder_.reset();
+  }
+  /// The current trial's recording, or null when recording is off.
+  [[nodiscard]] const TrajectoryRecorder* recording() const noexcept {
+    return recorder_ ? &*recorder_ : nullptr;
+  }
+
+  [[nodiscard]] const Params& params() const noexcept { return params_; }
+  [[nodiscard]] SagittalHumanoid& plant() noexcept { return *plant_; }
+  [[nodiscard]] const SagittalHumanoid& plant() const noexcept { return *plant_; }
+  [[nodiscard]] const SagittalObservation& observation() const noexcept { return obs_; }
+  [[nodiscard]] const State& state() const noexcept { return state_; }
+  [[nodiscard]] const Eigen::Vector3d& targets() const noexcept { return targets_; }
+  [[nodiscard]] StandUpOutcome outcome() const noexcept { return outcome_; }
+  [[nodiscard]] const std::string& failureMessage() const noexcept { return failure_; }
+  /// Control steps of the current trial.
+  [[nodiscard]] std::int64_t steps() const noexcept { return steps_; }
+  /// Consecutive steps, up to now, standing on the feet alone.
+  [[nodiscard]] std::int64_t standingSteps() const noexcept { return standingSteps_; }
+  /// Action components clipped to +-uMax / targets clamped to a joint limit,
+  /// since construction.
+  [[nodiscard]] std::uint64_t actionClips() const noexcept { return actionClips_; }
+  [[nodiscard]] std::uint64_t targetClamps() const noexcept { return targetClamps_; }
+  [[nodiscard]] const Eigen::Vector3d& lowerLimits() const noexcept { return lower_; }
+  [[nodiscard]] const Eigen::Vector3d& upperLimits() const noexcept { return upper_; }
+
+ private:
+  static Params validated(Params p) {
+    p.validate();
+    return p;
+  }
+
+  void restart() {
+    const HardwareStatus st = plant_->reset();
+    if (!st) throw std::runtime_error("StandUpTask: plant reset failed: " + st.detail);
+    targets_ = Eigen::Vector3d(params_.startAngles[0], params_.startAngles[1],
+                               params_.startAngles[2]);
+    obs_ = plant_->observe();
+    state_ = stateOf(obs_);
+    if (recorder_) {
+      recorder_->clear();
+      recorder_->record(*plant_);
+    }
+    steps_ = 0;
+    standingSteps_ = 0;
+    outcome_ = StandUpOutcome::Running;
+    failure_.clear();
+  }
+
+  [[nodiscard]] bool standsAtEnd() const noexcept {
+    return onFeetAlone(obs_) && std::abs(obs_.chestHeight - params_.lStand) <= params_.successTolerance &&
+           standingSteps_ >= balanceSteps_;
+  }
+
+  Params params_;
+  std::unique_ptr<SagittalHumanoid> plant_;
+  std::optional<TrajectoryRecorder> recorder_;
+  Eigen::Vector3d lower_, upper_;
+  Eigen::Vector3d targets_ = Eigen::Vector3d::Zero();
+  SagittalObservation obs_;
+  State state_ = State::Zero();
+  std::int64_t maxSteps_ = 0, balanceSteps_ = 0, steps_ = 0, standingSteps_ = 0;
+  StandUpOutcome outcome_ = StandUpOutcome::Running;
+  std::string failure_;
+  std::uint64_t actionClips_ = 0, targetClamps_ = 0;
+};
+
+static_assert(Task<StandUpTask>, "StandUpTask must satisfy the Task concept");
+
+}  // namespace aegsbfn::examples
