@@ -13,6 +13,12 @@ function(aegsbfn_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE aegsbfn::aegsbfn aegsbfn_catch_main aegsbfn_warnings ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
+  # g++ 12 reports false "may be used uninitialized" warnings inside Eigen's
+  # SSE reductions for 1-entry vectors (Eigen/src/Core/Redux.h); the
+  # project's own code is still checked by every other warning.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${name} PRIVATE -Wno-maybe-uninitialized)
+  endif()
   target_compile_definitions(${name} PRIVATE
     AEGSBFN_MODEL_DIR="${AEGSBFN_MODEL_DIR}"
     AEGSBFN_TEST_DATA_DIR="${CMAKE_CURRENT_FUNCTION_LIST_DIR}/data"
