@@ -60,13 +60,17 @@ SagittalHumanoidOptions sagittalOptions(PlantIntegrator integ, double acc, doubl
   return o;
 }
 
-/// Scripted stand-up attempt: lean (hip to -2.0 rad, ankle -0.44) over 1 s,
-/// then extend over 2 s, 5 s in total.
+/// Scripted stand-up (the same script as tests/simbody/test_plant_sagittal.cpp):
+/// lean over 1 s (hip -2.0 rad, ankle -0.44 rad), then over 2 s extend knee
+/// and ankle linearly while the hip holds the trunk pitch at lean (1 - s^2).
 Eigen::Vector3d standUpTarget(int k, const Eigen::Vector3d& seated) {
   const double t = (k + 1) * 0.01;
-  const double a = std::clamp(t, 0.0, 1.0), b = std::clamp((t - 1.0) / 2.0, 0.0, 1.0);
   const Eigen::Vector3d lean(-2.0, seated[1], -0.44);
-  return (1 - b) * ((1 - a) * seated + a * lean);
+  const double a = std::clamp(t, 0.0, 1.0), s = std::clamp((t - 1.0) / 2.0, 0.0, 1.0);
+  if (a < 1.0) return (1.0 - a) * seated + a * lean;
+  const double pitch = -lean.sum() * (1.0 - s * s);
+  const double knee = (1.0 - s) * lean[1], ankle = (1.0 - s) * lean[2];
+  return {std::max(-pitch - knee - ankle, -2.0), knee, ankle};
 }
 
 }  // namespace
@@ -104,7 +108,7 @@ int main(int argc, char** argv) try {
       if (k == 130) p.clearPush();
       (void)p.setTargets(seated);
     }));
-    print("  scripted stand-up attempt (5 s)", timeTrials(plant, trials, 500, [&](int k, auto& p) {
+    print("  scripted stand-up (5 s)", timeTrials(plant, trials, 500, [&](int k, auto& p) {
       (void)p.setTargets(standUpTarget(k, seated));
     }));
   }

@@ -18,8 +18,9 @@
     hip pitch -90 deg (thighs horizontal on the seat), knee 110 deg,
     ankle pitch -20 deg (feet drawn back, soles flat on the floor),
     shoulder pitch +90 deg (arms hanging), every other joint 0.
-  Then the thighs' buttock and thigh_back spheres rest on the seat, the
-  soles on the floor, and the knee axes are 0.010 m ahead of the front edge.
+  Then the thighs' buttock spheres (directly under the hip axes) and
+  thigh_back spheres rest on the seat, the soles on the floor, and the knee
+  axes are 0.010 m ahead of the front edge.
 -->
 <robot name="hoap1_chair">
   <link name="chair">

@@ -78,7 +78,7 @@
       <inertia ixx="6.216e-04" ixy="0" ixz="0" iyy="5.706e-04" iyz="0" izz="2.649e-04"/>
     </inertial>
     <collision name="r_buttock">
-      <origin xyz="-0.016 0 -0.025" rpy="0 0 0"/>
+      <origin xyz="-0.016 0 0.000" rpy="0 0 0"/>
       <geometry><sphere radius="0.010"/></geometry>
     </collision>
     <collision name="r_thigh_back">
@@ -282,7 +282,7 @@
       <inertia ixx="6.216e-04" ixy="0" ixz="0" iyy="5.706e-04" iyz="0" izz="2.649e-04"/>
     </inertial>
     <collision name="l_buttock">
-      <origin xyz="-0.016 0 -0.025" rpy="0 0 0"/>
+      <origin xyz="-0.016 0 0.000" rpy="0 0 0"/>
       <geometry><sphere radius="0.010"/></geometry>
     </collision>
     <collision name="l_thigh_back">

@@ -50,6 +50,20 @@ struct RandomWalk {
   }
 };
 
+/// Scripted stand-up (models/hoap1/README.md, "Seated geometry"): over
+/// the first second the hip flexes to -2.0 rad and the ankle to -0.44 rad
+/// (trunk lean ~0.46 rad, the hip limit allows no more); over the next 2 s
+/// knee and ankle extend linearly to 0 while the hip holds the trunk's world
+/// pitch at lean (1 - s^2), s the extension progress; then legs straight.
+Eigen::Vector3d scriptedStandUp(double t, const Eigen::Vector3d& seated) {
+  const Eigen::Vector3d lean(-2.0, seated[1], -0.44);
+  const double a = std::clamp(t, 0.0, 1.0), s = std::clamp((t - 1.0) / 2.0, 0.0, 1.0);
+  if (a < 1.0) return (1.0 - a) * seated + a * lean;
+  const double pitch = -lean.sum() * (1.0 - s * s);  // trunk pitch = -(hip + knee + ankle), feet flat
+  const double knee = (1.0 - s) * lean[1], ankle = (1.0 - s) * lean[2];
+  return {std::max(-pitch - knee - ankle, -2.0), knee, ankle};
+}
+
 }  // namespace
 
 TEST_CASE("SagittalHumanoid: the chair file gives the seat", "[simbody][plant]") {
@@ -81,18 +95,45 @@ TEST_CASE("SagittalHumanoid: seated with constant targets stays seated 10 s", "[
   SagittalHumanoid plant(hoap1(), chairOptions());
   const SagittalObservation start = plant.observe();
   REQUIRE(start.onSeat);
+  REQUIRE(start.feetOnFloor);
   const Eigen::Vector3d targets = plant.sagittalOptions().initialAngles;
+  double maxPitchChange = 0.0;
   for (int k = 0; k < 1000; ++k) {
     REQUIRE(plant.step(targets));
     const SagittalObservation o = plant.observe();
     REQUIRE(o.onSeat);
+    REQUIRE(o.feetOnFloor);
     REQUIRE_FALSE(o.otherOnFloor);
+    maxPitchChange = std::max(maxPitchChange, std::abs(o.trunkPitch - start.trunkPitch));
   }
   const SagittalObservation end = plant.observe();
   INFO("hip moved " << (end.hip - start.hip).norm() * 1e3 << " mm, pitch " << start.trunkPitch
-                    << " -> " << end.trunkPitch);
+                    << " -> " << end.trunkPitch << ", largest change " << maxPitchChange);
   CHECK((end.hip - start.hip).norm() < 5e-3);
-  CHECK(std::abs(end.trunkPitch - start.trunkPitch) < 0.1);
+  CHECK(maxPitchChange < 0.01);
+}
+
+TEST_CASE("SagittalHumanoid: the scripted stand-up stands within the URDF torque limits", "[simbody][plant]") {
+  SagittalHumanoid plant(hoap1(), chairOptions());
+  const Eigen::Vector3d seated = plant.sagittalOptions().initialAngles;
+  const Eigen::VectorXd& limit = plant.effortLimits();
+  const double standingChest = 0.351;  // chest IMU above the floor, legs straight (URDF)
+  Eigen::VectorXd tau;
+  for (int k = 0; k < 600; ++k) {
+    REQUIRE(plant.step(scriptedStandUp(0.01 * (k + 1), seated)));
+    plant.servoTorques(tau);
+    for (int i = 0; i < 3; ++i) REQUIRE(std::abs(tau[i]) <= limit[i]);
+    const SagittalObservation o = plant.observe();
+    REQUIRE_FALSE(o.otherOnFloor);
+    REQUIRE(o.feetOnFloor);
+    if (k >= 400) {  // the last 2 s: standing, balanced, off the seat
+      INFO("t " << plant.time() << " pitch " << o.trunkPitch << " chest " << o.chestHeight);
+      REQUIRE_FALSE(o.onSeat);
+      REQUIRE(std::abs(o.trunkPitch) < 0.2);
+      REQUIRE(std::abs(o.trunkPitchRate) < 0.05);
+      REQUIRE(std::abs(o.chestHeight - standingChest) < 0.01);
+    }
+  }
 }
 
 TEST_CASE("SagittalHumanoid: a push topples it off the chair", "[simbody][plant]") {

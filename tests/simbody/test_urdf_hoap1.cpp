@@ -257,6 +257,15 @@ TEST_CASE("chair.urdf with the documented seated start: thighs on the seat, sole
     CHECK(s.centre.x() > back);
     CHECK(std::abs(s.centre.y()) < halfWidth);
   }
+  // The buttocks carry the seated weight under the hip axes (not ahead of
+  // them): with the trunk's COM behind the hips, spheres ahead of the axis
+  // let the seated robot rock back onto its pelvis (models/hoap1/README.md).
+  const Joint* hip = m.findJoint("r_hip_pitch");
+  const double hipX = (pose.at(hip->parent) * hip->origin.transform()).translation().x();
+  for (const char* name : {"r_buttock", "l_buttock"}) {
+    INFO(name);
+    CHECK(std::abs(sphereNamed(spheres, name).centre.x() - hipX) < 1e-3);
+  }
   // Knee axes 0.010 m ahead of the front edge.
   const Joint* knee = m.findJoint("r_knee");
   CHECK((pose.at(knee->parent) * knee->origin.transform()).translation().x() - front ==
