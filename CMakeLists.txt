@@ -71,6 +71,13 @@ install(FILES ${PROJECT_BINARY_DIR}/aegsbfnConfig.cmake
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/aegsbfn/models)
 
 # -------------------------------------------------------------- subprojects
+# The example-only dependencies are found here, at the top, so that their
+# imported targets are visible to examples/ and to the tests that link the
+# examples' shared front end.
+if(AEGSBFN_BUILD_EXAMPLES)
+  find_package(yaml-cpp REQUIRED)
+  find_package(CLI11 CONFIG REQUIRED)
+endif()
 if(AEGSBFN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
