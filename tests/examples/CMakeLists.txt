@@ -12,3 +12,12 @@ target_compile_definitions(test_learning_programs PRIVATE
   AEGSBFN_PENDULUM_EXE="$<TARGET_FILE:aegsbfn-pendulum>"
   AEGSBFN_MOUNTAINCAR_EXE="$<TARGET_FILE:aegsbfn-mountaincar>")
 add_dependencies(test_learning_programs aegsbfn-pendulum aegsbfn-mountaincar)
+
+if(TARGET aegsbfn::simbody)
+  aegsbfn_add_test(test_standup SOURCES test_standup.cpp
+                   LIBS aegsbfn_examples_common aegsbfn::simbody LABELS unit simbody)
+  target_include_directories(test_standup PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+  target_compile_definitions(test_standup PRIVATE
+    AEGSBFN_STANDUP_EXE="$<TARGET_FILE:aegsbfn-standup>")
+  add_dependencies(test_standup aegsbfn-standup)
+endif()
