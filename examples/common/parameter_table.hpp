@@ -80,10 +80,10 @@ class ParameterTable {
       throw std::runtime_error(problems);
     }
     for (const auto& item : root) {
-      const std::string key = item.first.as<std::string>();
+      const std::string key = item.first.Scalar();  // "" for a non-scalar key: unknown
       if (item.second.IsMap()) {
         for (const auto& inner : item.second) {
-          const std::string name = key + "." + inner.first.as<std::string>();
+          const std::string name = key + "." + inner.first.Scalar();
           check(name, inner.first, inner.second, assignments, problem);
         }
       } else {

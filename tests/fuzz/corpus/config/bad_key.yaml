@@ -1,0 +1,4 @@
+agent:
+  gama: 0.9
+run:
+  growth: maybe
