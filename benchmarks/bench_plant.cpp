@@ -22,6 +22,7 @@ namespace {
 struct Result {
   double rtf = 0.0;
   int steps = 0;
+  int realizations = 0;
   Eigen::Matrix<double, 6, 1> base;
 };
 
@@ -33,6 +34,7 @@ Result timeTrials(Plant& plant, int trials, int n, Policy&& policy) {
   for (int t = 0; t < trials; ++t) {
     (void)plant.reset();
     const int s0 = plant.integrator().getNumStepsTaken();
+    const int r0 = plant.integrator().getNumRealizations();
     const auto t0 = std::chrono::steady_clock::now();
     for (int k = 0; k < n; ++k) {
       policy(k, plant);
@@ -40,6 +42,7 @@ Result timeTrials(Plant& plant, int trials, int n, Policy&& policy) {
     }
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     r.steps = plant.integrator().getNumStepsTaken() - s0;
+    r.realizations = plant.integrator().getNumRealizations() - r0;
   }
   r.rtf = trials * n * plant.options().controlStep / wall;
   r.base = plant.basePose();
@@ -47,16 +50,25 @@ Result timeTrials(Plant& plant, int trials, int n, Policy&& policy) {
 }
 
 void print(const char* name, const Result& r) {
-  std::printf("%-44s RTF %7.1f  steps/10s %6d  base x %.4f z %.4f pitch %.4f\n", name, r.rtf,
-              r.steps, r.base[0], r.base[2], r.base[4]);
+  std::printf("%-44s RTF %7.1f  steps %6d  realizations %6d  base x %.4f z %.4f pitch %.4f\n",
+              name, r.rtf, r.steps, r.realizations, r.base[0], r.base[2], r.base[4]);
 }
 
-SagittalHumanoidOptions sagittalOptions(PlantIntegrator integ, double acc, double vt) {
+/// The plant's defaults (SagittalHumanoidOptions) with one lever changed.
+struct Variant {
+  const char* name;
+  PlantIntegrator integ = PlantIntegrator::SemiExplicitEuler2;
+  double acc = 3e-2, vt = 0.03, armature = 2.5e-3, stiffness = 1e6;
+};
+
+SagittalHumanoidOptions sagittalOptions(const Variant& v) {
   SagittalHumanoidOptions o;
   o.plant.chair = ChairSeat::fromModel(readUrdf(AEGSBFN_MODEL_DIR "/hoap1/chair.urdf"));
-  o.plant.integrator = integ;
-  o.plant.accuracy = acc;
-  o.plant.contact.transitionVelocity = vt;
+  o.plant.integrator = v.integ;
+  o.plant.accuracy = v.acc;
+  o.plant.contact.transitionVelocity = v.vt;
+  o.plant.contact.stiffness = v.stiffness;
+  o.plant.armature = v.armature;
   return o;
 }
 
@@ -80,16 +92,19 @@ int main(int argc, char** argv) try {
   const RobotModel model = readUrdf(AEGSBFN_MODEL_DIR "/hoap1/hoap1.urdf");
 
   // ---- sagittal: integrators and friction transition velocity
-  struct Variant { const char* name; PlantIntegrator integ; double acc, vt; };
+  const PlantIntegrator rkm = PlantIntegrator::RungeKuttaMerson;
   const Variant variants[] = {
-      {"SE-Euler2 1e-2 vt 0.03 (default)", PlantIntegrator::SemiExplicitEuler2, 1e-2, 0.03},
-      {"SE-Euler2 1e-2 vt 0.05", PlantIntegrator::SemiExplicitEuler2, 1e-2, 0.05},
-      {"SE-Euler2 1e-2 vt 0.01", PlantIntegrator::SemiExplicitEuler2, 1e-2, 0.01},
-      {"RK-Merson 1e-3 vt 0.03", PlantIntegrator::RungeKuttaMerson, 1e-3, 0.03},
-      {"RK3 1e-2 vt 0.03", PlantIntegrator::RungeKutta3, 1e-2, 0.03},
+      {"default: SE-Euler2 3e-2, armature 2.5e-3"},
+      {"armature 0 (no rotor inertia)", PlantIntegrator::SemiExplicitEuler2, 3e-2, 0.03, 0.0},
+      {"armature 0, accuracy 1e-2 (the old default)", PlantIntegrator::SemiExplicitEuler2, 1e-2, 0.03, 0.0},
+      {"accuracy 1e-2", PlantIntegrator::SemiExplicitEuler2, 1e-2},
+      {"accuracy 5e-2", PlantIntegrator::SemiExplicitEuler2, 5e-2},
+      {"vt 0.05", PlantIntegrator::SemiExplicitEuler2, 3e-2, 0.05},
+      {"contact k 3e5", PlantIntegrator::SemiExplicitEuler2, 3e-2, 0.03, 2.5e-3, 3e5},
+      {"RK-Merson 1e-3", rkm, 1e-3},
   };
   for (const Variant& v : variants) {
-    SagittalHumanoid plant(model, sagittalOptions(v.integ, v.acc, v.vt));
+    SagittalHumanoid plant(model, sagittalOptions(v));
     const Eigen::Vector3d seated = plant.sagittalOptions().initialAngles;
     std::printf("-- sagittal %s\n", v.name);
     print("  hold (constant targets)", timeTrials(plant, trials, 1000, [&](int, auto& p) { (void)p.setTargets(seated); }));
@@ -115,8 +130,8 @@ int main(int argc, char** argv) try {
 
   // ---- accuracy: default vs a 1e-5 RK-Merson reference (push and stand-up)
   {
-    SagittalHumanoid fast(model, sagittalOptions(PlantIntegrator::SemiExplicitEuler2, 1e-2, 0.03));
-    SagittalHumanoid ref(model, sagittalOptions(PlantIntegrator::RungeKuttaMerson, 1e-5, 0.03));
+    SagittalHumanoid fast(model, sagittalOptions(Variant{"default"}));
+    SagittalHumanoid ref(model, sagittalOptions(Variant{"reference", rkm, 1e-5}));
     for (int scenario = 0; scenario < 2; ++scenario) {
       Eigen::Vector2d endHip[2];
       double endPitch[2];
@@ -135,18 +150,20 @@ int main(int argc, char** argv) try {
         endHip[i] = o.hip;
         endPitch[i] = o.trunkPitch;
       }
-      std::printf("accuracy %-10s SE-Euler2 1e-2 vs RKM 1e-5: end hip %.4f,%.4f vs %.4f,%.4f m (|d| %.2e m), pitch %.4f vs %.4f rad\n",
+      std::printf("accuracy %-10s SE-Euler2 3e-2 vs RKM 1e-5: end hip %.4f,%.4f vs %.4f,%.4f m (|d| %.2e m), pitch %.4f vs %.4f rad\n",
                   scenario == 0 ? "push" : "stand-up", endHip[0].x(), endHip[0].y(), endHip[1].x(),
                   endHip[1].y(), (endHip[0] - endHip[1]).norm(), endPitch[0], endPitch[1]);
     }
   }
 
   // ---- 3-D 20-DOF
-  {
-    HumanoidPlant plant(model);
+  for (const double armature : {2.5e-3, 0.0}) {
+    HumanoidPlantOptions ho;
+    ho.plant.armature = armature;
+    HumanoidPlant plant(model, ho);
     Eigen::VectorXd q0;
     plant.targets(q0);
-    std::printf("-- 3-D 20 DOF, SE-Euler2 1e-2, vt 0.05\n");
+    std::printf("-- 3-D 20 DOF, SE-Euler2 1e-2, vt 0.05, armature %g\n", armature);
     print("  stand (constant targets)", timeTrials(plant, trials, 1000, [&](int, auto& p) { (void)p.setTargets(q0); }));
     Eigen::VectorXd q = q0;
     const Eigen::VectorXd lo = plant.lowerLimits(), hi = plant.upperLimits();

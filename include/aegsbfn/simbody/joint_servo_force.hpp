@@ -59,22 +59,15 @@ class JointServoForce : public SimTK::Force::Custom::Implementation {
 
   /// Servo torque of joint i in State s (needs Stage::Velocity), N m.
   [[nodiscard]] double torque(const SimTK::State& s, int i) const {
-    const Joint& j = joints_[static_cast<std::size_t>(i)];
-    const SimTK::MobilizedBody& mb = matter_.getMobilizedBody(j.body);
-    const double q = mb.getOneQ(s, SimTK::MobilizerQIndex(0));
-    const double u = mb.getOneU(s, SimTK::MobilizerUIndex(0));
-    const SimTK::Vector& c = command(s);
-    const int n = size();
-    const double uDes = std::clamp(j.kp / j.kd * (c[i] - q) + c[n + i], -j.maxVelocity,
-                                   j.maxVelocity);
-    return std::clamp(j.kd * (uDes - u) + c[2 * n + i], -j.effort, j.effort);
+    return torque(s, i, command(s));
   }
 
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
                  SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
+    const SimTK::Vector& c = command(s);  // one downcast per evaluation, not per joint
     for (int i = 0; i < size(); ++i)
       matter_.getMobilizedBody(joints_[static_cast<std::size_t>(i)].body)
-          .applyOneMobilityForce(s, SimTK::MobilizerUIndex(0), torque(s, i), mobilityForces);
+          .applyOneMobilityForce(s, SimTK::MobilizerUIndex(0), torque(s, i, c), mobilityForces);
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
 
@@ -84,6 +77,17 @@ class JointServoForce : public SimTK::Force::Custom::Implementation {
   }
 
  private:
+  [[nodiscard]] double torque(const SimTK::State& s, int i, const SimTK::Vector& c) const {
+    const Joint& j = joints_[static_cast<std::size_t>(i)];
+    const SimTK::MobilizedBody& mb = matter_.getMobilizedBody(j.body);
+    const double q = mb.getOneQ(s, SimTK::MobilizerQIndex(0));
+    const double u = mb.getOneU(s, SimTK::MobilizerUIndex(0));
+    const int n = size();
+    const double uDes = std::clamp(j.kp / j.kd * (c[i] - q) + c[n + i], -j.maxVelocity,
+                                   j.maxVelocity);
+    return std::clamp(j.kd * (uDes - u) + c[2 * n + i], -j.effort, j.effort);
+  }
+
   const SimTK::GeneralForceSubsystem& forces_;
   const SimTK::SimbodyMatterSubsystem& matter_;
   std::vector<Joint> joints_;

@@ -42,6 +42,9 @@ struct BlueprintServo {
   std::string name;
   Index body = -1;
   JointLimits limits;
+  /// Robot joints (motors) this servo stands for: 2 for a lumped left/right
+  /// pair. PlantCore adds motors x PlantOptions::armature to the body.
+  double motors = 1.0;
 };
 
 struct BlueprintSphere {

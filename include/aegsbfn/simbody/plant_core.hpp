@@ -538,9 +538,18 @@ class PlantCore {
     for (std::size_t i = 0; i < bp_.bodies.size(); ++i) {
       const BlueprintBody& b = bp_.bodies[i];
       const Vec3 com = toVec3(b.com);
+      // Armature: a thin disc about the pin axis (the M frame's z) per motor.
+      ::Eigen::Matrix3d rotor = ::Eigen::Matrix3d::Zero();
+      for (const auto& s : bp_.servos)
+        if (s.body == static_cast<Index>(i) && options_.armature > 0.0) {
+          const ::Eigen::Vector3d a = b.bodyFrame.linear().col(2);
+          const double j = options_.armature * s.motors;
+          rotor += j * a * a.transpose() +
+                   0.5 * j * (::Eigen::Matrix3d::Identity() - a * a.transpose());
+        }
       // Inertia about the body origin (Simbody's convention).
       const ::Eigen::Matrix3d io =
-          b.inertia + b.mass * (b.com.squaredNorm() * ::Eigen::Matrix3d::Identity() -
+          b.inertia + rotor + b.mass * (b.com.squaredNorm() * ::Eigen::Matrix3d::Identity() -
                                 b.com * b.com.transpose());
       Body::Rigid body(MassProperties(
           b.mass, com,

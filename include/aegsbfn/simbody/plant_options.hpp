@@ -122,6 +122,12 @@ struct PlantOptions {
   /// Multiplies every URDF effort limit (e.g. 2 for legs lumped in pairs is
   /// done by the sagittal builder itself; this is for experiments).
   double effortScale = 1.0;
+  /// Reflected rotor inertia of one joint motor (armature), kg m^2: J N^2
+  /// of the geared DC motor. Added to each servoed body as a thin disc about
+  /// its joint axis (J along the axis, J/2 across), once per motor the servo
+  /// stands for. Simbody has no joint armature, so this approximation also
+  /// couples the disc to the parent's rotation (docs/simulation.md). 0 = none.
+  double armature = 0.0;
 
   [[nodiscard]] ServoGains gainsFor(std::string_view joint) const {
     for (const auto& g : gains)
@@ -140,6 +146,8 @@ struct PlantOptions {
     if (!(settleTime >= 0.0 && std::isfinite(settleTime)))
       p.add("settleTime must be finite and >= 0, got ", settleTime);
     p.requirePositive("effortScale", effortScale);
+    if (!(armature >= 0.0 && std::isfinite(armature)))
+      p.add("armature must be finite and >= 0, got ", armature);
     contact.validate(p);
     chair.validate(p);
     const auto checkGains = [&](const ServoGains& g, std::string_view name) {

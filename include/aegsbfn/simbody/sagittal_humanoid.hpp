@@ -152,7 +152,7 @@ namespace detail {
       bp.bodies.push_back(t);
     }
     bp.bodies.push_back(b);
-    bp.servos.push_back({opt.joints[k], static_cast<Index>(k + 1), lim});
+    bp.servos.push_back({opt.joints[k], static_cast<Index>(k + 1), lim, 2.0});
   }
 
   std::array<detail::MassAccumulator, 4> mass;
@@ -221,9 +221,13 @@ struct SagittalHumanoidOptions {
 
   /// Lumped-pair gains (SIMBODY-NOTES.md, planar model): kp 40/40/30,
   /// kd 1/1/0.5; the seat of models/hoap1/chair.urdf (top at 0.108 m,
-  /// x in [-0.15, 0], y in [-0.065, 0.065], chair frame = world).
+  /// x in [-0.15, 0], y in [-0.065, 0.065], chair frame = world);
+  /// armature 2.5e-3 kg m^2 per motor (5e-3 per lumped pair) and SE-Euler2
+  /// accuracy 3e-2, the speed levers of docs/simulation.md, "Speed".
   [[nodiscard]] static PlantOptions defaultPlantOptions() {
     PlantOptions o;
+    o.armature = 2.5e-3;
+    o.accuracy = 3e-2;
     o.defaultGains = {40.0, 1.0};
     o.gains = {{"ankle_pitch", {30.0, 0.5}}};
     o.chair.present = true;
