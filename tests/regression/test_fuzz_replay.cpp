@@ -5,12 +5,16 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <iterator>
 #include <string>
 #include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "fuzz_entry_points.hpp"
 
@@ -39,9 +43,8 @@ std::vector<std::uint8_t> bytesOf(const fs::path& p) {
 }
 
 template <class EntryPoint>
-void replay(const std::string& harness, EntryPoint entryPoint, std::size_t minimumSeeds,
-            std::initializer_list<const char*> kinds = {"corpus", "regression"}) {
-  const std::vector<fs::path> files = inputsOf(harness, kinds);
+void replay(const std::string& harness, EntryPoint entryPoint, std::size_t minimumSeeds) {
+  const std::vector<fs::path> files = inputsOf(harness, {"corpus", "regression"});
   REQUIRE(files.size() >= minimumSeeds);
   for (const fs::path& f : files) {
     INFO("input " << f.string());
@@ -65,13 +68,41 @@ TEST_CASE("fuzz inputs: YAML experiment config", "[regression][fuzz][config]") {
 }
 
 // Findings reported to their owner and not fixed yet (tests/fuzz/open/README.md):
-// replayed so the log shows them, without failing the suite. With the fix,
+// each runs in a child process (an abort or a sanitizer report then ends only
+// the child) so the log shows them, without failing the suite. With the fix,
 // move the input to tests/fuzz/regression/<harness>/.
+template <class EntryPoint>
+void replayOpen(const std::string& harness, EntryPoint entryPoint) {
+  for (const fs::path& f : inputsOf(harness, {"open"})) {
+    const std::vector<std::uint8_t> bytes = bytesOf(f);
+    std::fflush(nullptr);
+    const pid_t child = ::fork();
+    REQUIRE(child >= 0);
+    if (child == 0) {
+      int code = 0;
+      try {
+        entryPoint(std::span<const std::uint8_t>(bytes));
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s: %s\n", f.c_str(), e.what());
+        code = 1;
+      }
+      std::fflush(nullptr);
+      ::_exit(code);
+    }
+    int status = 0;
+    REQUIRE(::waitpid(child, &status, 0) == child);
+    INFO("open finding " << f.string() << (WIFSIGNALED(status) ? " killed the child by signal "
+                                                               : " exited with status ")
+                         << (WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status)));
+    CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 0));
+  }
+}
+
 TEST_CASE("fuzz inputs: open findings (expected to fail until fixed)",
           "[regression][fuzz][open][!mayfail]") {
-  replay("checkpoint", aegsbfn::fuzz::checkpointInput, 0, {"open"});
-  replay("urdf", aegsbfn::fuzz::urdfInput, 0, {"open"});
-  replay("config", aegsbfn::fuzz::configInput, 0, {"open"});
+  replayOpen("checkpoint", aegsbfn::fuzz::checkpointInput);
+  replayOpen("urdf", aegsbfn::fuzz::urdfInput);
+  replayOpen("config", aegsbfn::fuzz::configInput);
 }
 
 // The entry points must be able to fail: a seed that loads must be accepted,
