@@ -176,4 +176,8 @@ TEST_CASE("HumanoidPlant: bad models fail with the link or joint named", "[simbo
   CHECK_THROWS_WITH(HumanoidPlant(hoap1(), bad),
                     "PlantCore: controlStep must be finite and > 0, got -1; contact.friction "
                     "must be finite and >= 0, got -0.5");
+  HumanoidPlantOptions rotor;
+  rotor.plant.armature = -1e-3;
+  CHECK_THROWS_WITH(HumanoidPlant(hoap1(), rotor),
+                    "PlantCore: armature must be finite and >= 0, got -0.001");
 }

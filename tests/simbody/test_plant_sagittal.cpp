@@ -91,6 +91,29 @@ TEST_CASE("SagittalHumanoid: lumped segments keep the model's mass", "[simbody][
   CHECK(bp.servos[1].limits.lower == 0.0);
 }
 
+TEST_CASE("SagittalHumanoid: armature adds a rotor disc per motor about each pin axis", "[simbody][plant]") {
+  // Oracle: a thin disc of axial inertia J per motor, J/2 across; the lumped
+  // pins stand for two motors and turn about world y (the segments' y axis).
+  const auto inertiaAboutOrigin = [](double armature, int body) {
+    SagittalHumanoidOptions o = chairOptions();
+    o.plant.armature = armature;
+    const SagittalHumanoid plant(hoap1(), o);
+    const SimTK::Inertia i =
+        plant.mobilizedBody(body).getBodyMassProperties(plant.state()).calcInertia();
+    return i.getMoments();
+  };
+  const double j = 0.01;
+  for (int body = 1; body <= 3; ++body) {
+    INFO("body " << body);
+    const SimTK::Vec3 d = inertiaAboutOrigin(j, body) - inertiaAboutOrigin(0.0, body);
+    CHECK(d[0] == Approx(2 * j / 2).epsilon(1e-9));
+    CHECK(d[1] == Approx(2 * j).epsilon(1e-9));
+    CHECK(d[2] == Approx(2 * j / 2).epsilon(1e-9));
+  }
+  const SimTK::Vec3 trunk = inertiaAboutOrigin(j, 0) - inertiaAboutOrigin(0.0, 0);
+  CHECK(trunk.norm() == Approx(0.0).margin(1e-15));
+}
+
 TEST_CASE("SagittalHumanoid: seated with constant targets stays seated 10 s", "[simbody][plant]") {
   SagittalHumanoid plant(hoap1(), chairOptions());
   const SagittalObservation start = plant.observe();
