@@ -1,9 +1,12 @@
 // StandUpTask (examples/standup/standup_task.hpp) on the sagittal HOAP-1
 // plant and the aegsbfn-standup program: the state is the plant's sensors,
 // action clipping and target clamping, reward values, fall and success
-// detection on scripted motions, the run outputs and --resume.
+// detection on scripted motions (the plant test's stand-up script succeeds,
+// a backward and a forward fall and a sag onto the seat fail), standing
+// still, the run outputs and --resume.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -49,6 +52,20 @@ std::vector<std::string> rowsWithoutTime(const fs::path& file) {
     rows.push_back(kept);
   }
   return rows;
+}
+
+/// The scripted stand-up of tests/simbody/test_plant_sagittal.cpp (the
+/// proof that a stand-up exists within the torque limits), as servo targets
+/// at time t (s) from the seated targets: over 1 s the hip flexes to -2.0 rad
+/// and the ankle to -0.44 rad; over the next 2 s knee and ankle extend to 0
+/// while the hip keeps the trunk's pitch at lean (1 - s^2); then straight.
+Eigen::Vector3d scriptedStandUp(double t, const Eigen::Vector3d& seated) {
+  const Eigen::Vector3d lean(-2.0, seated[1], -0.44);
+  const double a = std::clamp(t, 0.0, 1.0), s = std::clamp((t - 1.0) / 2.0, 0.0, 1.0);
+  if (a < 1.0) return (1.0 - a) * seated + a * lean;
+  const double pitch = -lean.sum() * (1.0 - s * s);
+  const double knee = (1.0 - s) * lean[1], ankle = (1.0 - s) * lean[2];
+  return {std::max(-pitch - knee - ankle, -2.0), knee, ankle};
 }
 
 StandUpTask& seatedTask() {
@@ -133,24 +150,93 @@ TEST_CASE("StandUpTask: a scripted fast extension falls backwards (failure)", "[
   CHECK_FALSE(task.success());
 }
 
-// Known failure, kept hidden (run it with `test_standup "[standing]"`): the
-// sagittal plant started standing (angles 0, hip 0.05 m ahead of the seat)
-// falls within 0.6 s with constant targets, so success detection on a
-// standing robot is not verified yet. Reported to the plant engineer.
-TEST_CASE("StandUpTask: standing still for the whole trial succeeds", "[.][standing]") {
+TEST_CASE("StandUpTask: the scripted stand-up, as clipped actions, succeeds", "[standup]") {
+  StandUpTask& task = seatedTask();
+  RandomStream rng(1);
+  task.reset(rng);
+  const Eigen::Vector3d seated = task.targets();
+  Transition<StandUpTask::State> tr;
+  double largest = 0.0;
+  while (!(tr.terminal || tr.truncated)) {
+    const StandUpTask::Action u(scriptedStandUp(0.01 * double(task.steps() + 1), seated) - task.targets());
+    largest = std::max(largest, u.cwiseAbs().maxCoeff());
+    tr = task.step(u);
+  }
+  const SagittalObservation& o = task.observation();
+  INFO("ended after " << task.steps() << " steps (" << toString(task.outcome()) << "): chest "
+                      << o.chestHeight << " pitch " << o.trunkPitch << ", standing for "
+                      << task.standingSteps() << " steps, largest action " << largest);
+  CHECK(largest < std::numbers::pi / 36);  // the script needs no clipping
+  CHECK(tr.truncated);
+  CHECK_FALSE(tr.terminal);
+  CHECK(task.outcome() == StandUpOutcome::Stood);
+  CHECK(task.success());
+  CHECK(task.standingSteps() >= 200);
+  CHECK(std::abs(o.chestHeight - 0.35) <= 0.02);
+}
+
+TEST_CASE("StandUpTask: the scripted stand-up followed by a deep bow falls forward (failure)", "[standup]") {
+  StandUpTask& task = seatedTask();
+  RandomStream rng(1);
+  task.reset(rng);
+  const Eigen::Vector3d seated = task.targets();
+  Transition<StandUpTask::State> tr;
+  while (!(tr.terminal || tr.truncated)) {
+    const double t = 0.01 * double(task.steps() + 1);
+    // Stands up (3 s), holds 1 s, then bends the hip to its flexion limit at u_max per step.
+    const Eigen::Vector3d target =
+        t < 4.0 ? scriptedStandUp(t, seated) : Eigen::Vector3d(task.lowerLimits()[0], 0.0, 0.0);
+    tr = task.step(StandUpTask::Action(target - task.targets()));
+  }
+  INFO("ended after " << task.steps() << " steps, pitch " << task.observation().trunkPitch);
+  CHECK(tr.terminal);
+  CHECK(tr.reward == -20.0);
+  CHECK(task.outcome() == StandUpOutcome::Fell);
+  CHECK(task.steps() > 400);
+  CHECK(task.observation().trunkPitch > 0.0);
+  CHECK_FALSE(task.success());
+}
+
+// Started standing and holding the posture. Not the straight pose (targets
+// 0): under gravity the servos (kp 40/40/30 N m/rad, lumped pairs) give way
+// by about +0.03, +0.04, +0.07 rad at hip, knee and ankle, which tilts the
+// body back ~0.14 rad, the centre of mass passes the heel and the robot falls
+// backwards 0.75 s after the 1 s settle (docs/standup.md). An ankle held 0.04
+// rad dorsiflexed (2.3 deg forward) stands.
+TEST_CASE("StandUpTask: standing still for the whole trial succeeds", "[standup]") {
   StandUpParams p;
-  p.startAngles = {0.0, 0.0, 0.0};
+  p.startAngles = {0.0, 0.0, -0.04};
   p.startHipX = 0.05;
   StandUpTask standing(p);
   RandomStream rng(1);
   standing.reset(rng);
   Transition<StandUpTask::State> tr;
   for (int k = 0; k < 1001 && !(tr.terminal || tr.truncated); ++k) tr = standing.step(StandUpTask::Action::Zero());
-  INFO("chest " << standing.observation().chestHeight << " outcome " << toString(standing.outcome()));
+  INFO("chest " << standing.observation().chestHeight << " pitch " << standing.observation().trunkPitch
+                << " outcome " << toString(standing.outcome()));
   CHECK(tr.truncated);
   CHECK(standing.steps() == 1000);
   CHECK(standing.standingSteps() == 1000);
+  CHECK(std::abs(tr.reward) < 0.02);
   CHECK(standing.success());
+}
+
+TEST_CASE("StandUpTask: a standing robot that sags back onto the seat does not succeed", "[standup]") {
+  // Straight targets are just past the balance edge (see above): it sits down backwards.
+  StandUpParams p;
+  p.startAngles = {0.0, 0.0, 0.0};
+  p.startHipX = 0.05;
+  StandUpTask sagging(p);
+  RandomStream rng(1);
+  sagging.reset(rng);
+  Transition<StandUpTask::State> tr;
+  for (int k = 0; k < 1001 && !(tr.terminal || tr.truncated); ++k) tr = sagging.step(StandUpTask::Action::Zero());
+  INFO("after " << sagging.steps() << " steps: chest " << sagging.observation().chestHeight
+                << " pitch " << sagging.observation().trunkPitch);
+  CHECK(tr.terminal);
+  CHECK(sagging.outcome() == StandUpOutcome::Fell);
+  CHECK(sagging.observation().trunkPitch < 0.0);
+  CHECK_FALSE(sagging.success());
 }
 
 TEST_CASE("StandUpTask: sitting still for the whole trial times out without success", "[standup]") {
