@@ -45,14 +45,7 @@ class AGsbfnGrowth {
     AEGSBFN_ASSERT(ws.generation() == net.generation(), "AGsbfnGrowth: stale workspace");
     GrowthEvent event;
     if (!params_.allocation.wantsUnit(ws.units(), ws.maxLogActivation(), h)) return event;
-    if (const auto index = net.addUnit(state)) {
-      event.allocated = true;
-      event.allocatedUnit = *index;
-      ++state_.counters.allocations;
-    } else {
-      event.refused = true;
-      ++state_.counters.refusals;
-    }
+    allocateUnit(net, state, event, state_.counters);
     return event;
   }
 

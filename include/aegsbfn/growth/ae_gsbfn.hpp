@@ -106,16 +106,8 @@ class AeGsbfnGrowth {
     }
 
     if (state_.stepsSinceElimination > tAddSteps_ &&
-        params_.allocation.wantsUnit(ws.units(), ws.maxLogActivation(), h)) {
-      if (const auto index = net.addUnit(state)) {
-        event.allocated = true;
-        event.allocatedUnit = *index;
-        ++state_.counters.allocations;
-      } else {
-        event.refused = true;
-        ++state_.counters.refusals;
-      }
-    }
+        params_.allocation.wantsUnit(ws.units(), ws.maxLogActivation(), h))
+      allocateUnit(net, state, event, state_.counters);
 
     net.unitAgeSteps().array() += 1;
     ++state_.stepsSinceElimination;

@@ -16,6 +16,8 @@
 #include <concepts>
 #include <cstdint>
 
+#include <Eigen/Core>
+
 #include "aegsbfn/core/types.hpp"
 
 namespace aegsbfn {
@@ -36,6 +38,22 @@ struct GrowthCounters {
   std::uint64_t refusals = 0;
   friend bool operator==(const GrowthCounters&, const GrowthCounters&) = default;
 };
+
+/// Adds a unit at `state` and records the outcome in `event` and `counters`:
+/// an allocation, or a refusal when the network is at its unit cap. Shared by
+/// the allocating policies so that every refusal is counted the same way.
+template <class Net, class Derived>
+void allocateUnit(Net& net, const Eigen::MatrixBase<Derived>& state, GrowthEvent& event,
+                  GrowthCounters& counters) {
+  if (const auto index = net.addUnit(state)) {
+    event.allocated = true;
+    event.allocatedUnit = *index;
+    ++counters.allocations;
+  } else {
+    event.refused = true;
+    ++counters.refusals;
+  }
+}
 
 /// P is a growth policy for network type Net.
 template <class P, class Net>
