@@ -157,13 +157,17 @@ int main(int argc, char** argv) try {
   }
 
   // ---- 3-D 20-DOF
-  for (const double armature : {2.5e-3, 0.0}) {
-    HumanoidPlantOptions ho;
-    ho.plant.armature = armature;
+  for (const bool before : {false, true}) {
+    HumanoidPlantOptions ho;  // default: SE-Euler2 3e-2, armature 2.5e-3, vt 0.05
+    if (before) {
+      ho.plant.armature = 0.0;
+      ho.plant.accuracy = 1e-2;
+    }
     HumanoidPlant plant(model, ho);
     Eigen::VectorXd q0;
     plant.targets(q0);
-    std::printf("-- 3-D 20 DOF, SE-Euler2 1e-2, vt 0.05, armature %g\n", armature);
+    std::printf("-- 3-D 20 DOF, vt 0.05, %s\n",
+                before ? "before: SE-Euler2 1e-2, no armature" : "default: SE-Euler2 3e-2, armature 2.5e-3");
     print("  stand (constant targets)", timeTrials(plant, trials, 1000, [&](int, auto& p) { (void)p.setTargets(q0); }));
     Eigen::VectorXd q = q0;
     const Eigen::VectorXd lo = plant.lowerLimits(), hi = plant.upperLimits();

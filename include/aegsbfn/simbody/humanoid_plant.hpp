@@ -165,11 +165,13 @@ struct HumanoidPlantOptions {
   /// pitch joints in series are softer than gravity's toppling stiffness
   /// m g h = 14 N m/rad and the robot rocks on its heels); arms kp 5,
   /// kd 0.05 (SIMBODY-NOTES.md); contact transition velocity 0.05 m/s;
-  /// armature 2.5e-3 kg m^2 per motor (docs/simulation.md, "Speed").
+  /// armature 2.5e-3 kg m^2 per motor and SE-Euler2 accuracy 3e-2
+  /// (docs/simulation.md, "Speed").
   [[nodiscard]] static PlantOptions defaultPlantOptions() {
     PlantOptions o;
     o.defaultGains = {60.0, 0.3};
     o.armature = 2.5e-3;
+    o.accuracy = 3e-2;
     o.contact.transitionVelocity = 0.05;
     for (const char* arm : {"shoulder_pitch", "shoulder_roll", "upper_arm_yaw", "elbow"})
       o.gains.push_back({arm, {5.0, 0.05}});
