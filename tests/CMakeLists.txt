@@ -36,7 +36,7 @@ function(aegsbfn_add_test name)
 endfunction()
 
 add_subdirectory(core)
-foreach(area network growth learning io kinematics hardware simbody examples tools packaging)
+foreach(area network growth learning io kinematics hardware simbody examples tools regression packaging)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

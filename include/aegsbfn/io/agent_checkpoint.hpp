@@ -173,6 +173,19 @@ void decodeAgentCheckpoint(std::span<const std::uint8_t> bytes, const std::strin
     fail("header.units", concat("header says ", c.header.unitsPerNetwork[0], " and ",
                                 c.header.unitsPerNetwork[1], " units, the records hold ",
                                 actor.units(), " and ", critic.units()));
+  // The records carry their own capacity settings; they must be the target's
+  // (the header's copies were compared above), or a load would silently
+  // change the agent's configuration.
+  const auto checkCapacity = [&](const auto& loaded, const auto& current, const char* name) {
+    if (loaded.params().maxUnits != current.params().maxUnits ||
+        loaded.params().initialCapacity != current.params().initialCapacity)
+      fail(concat(name, ".params"),
+           concat("the record has max_units ", loaded.params().maxUnits, ", initial_capacity ",
+                  loaded.params().initialCapacity, "; the target has ", current.params().maxUnits,
+                  ", ", current.params().initialCapacity));
+  };
+  checkCapacity(actor, target.actorNetwork(), "actor");
+  checkCapacity(critic, target.criticNetwork(), "critic");
   ByteReader rag = c.section("AGRW").reader(source);
   const auto actorGrowth = GrowthCodec<AG>::read(rag, "actor_growth");
   rag.expectEnd("actor_growth");
