@@ -90,6 +90,8 @@ struct StandUpSetup {
     t.add("task.height_weight", &task.heightWeight,
           "weight of the reward term -(l_stand - y) / (l_stand - l_down)");
     t.add("task.fall_reward", &task.fallReward, "reward of the fall step");
+    t.add("task.step_bonus", &task.stepBonus,
+          "constant added to the reward of every step that does not fall (0: the reading as is)");
     t.add("task.max_forward_pitch", &task.maxForwardPitch, "trunk pitch above it is a fall, rad");
     t.add("task.max_backward_pitch", &task.maxBackwardPitch,
           "trunk pitch below minus it is a fall, rad");

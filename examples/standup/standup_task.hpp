@@ -10,11 +10,13 @@
 // targets clamped to the joint limits (both counted).
 //
 // Reward (a reading of the garbled eq. 16, see docs/standup.md):
-//   r(t) = -heightWeight * (lStand - y) / (lStand - lDown)   while running,
+//   r(t) = stepBonus - heightWeight * (lStand - y) / (lStand - lDown)
+//                                                            while running,
 //   r(t) = fallReward (-20)                                  on the fall step,
-// with y the chest height: the chest_imu frame above the floor (0.351 m when
-// standing straight with this model, so the paper's lStand = 0.35 m and
-// lDown = 0.20 m are kept as they are).
+// with stepBonus = 0 by default (other values are a variant, not the
+// paper's) and y the chest height: the chest_imu frame above the floor
+// (0.351 m when standing straight with this model, so the paper's lStand =
+// 0.35 m and lDown = 0.20 m are kept as they are).
 //
 // Fall (terminal): a trunk, thigh or shank sphere touches the floor, or
 // y < lDown, or the trunk pitch leaves [-maxBackwardPitch, maxForwardPitch].
@@ -90,6 +92,10 @@ struct StandUpParams {
   double lDown = 0.20;            ///< chest height fallen, m (also a fall criterion)
   double heightWeight = 1.0;      ///< weight of the chest-height term
   double fallReward = -20.0;      ///< reward of the fall step
+  /// Constant added to every step that does not fall (0: the reading as is;
+  /// 1 makes every running step's reward >= 0 at y >= l_down, so ending the
+  /// trial early never pays; a variant, docs/reproducing.md).
+  double stepBonus = 0.0;
   double maxForwardPitch = 1.4;   ///< rad; trunk pitch beyond it is a fall
   double maxBackwardPitch = 0.8;  ///< rad; trunk pitch below minus it is a fall
   double successTolerance = 0.02; ///< m, |y - lStand| at the end
@@ -115,6 +121,7 @@ struct StandUpParams {
       p.add("l_stand must be finite and > l_down = ", lDown, ", got ", lStand);
     if (!std::isfinite(heightWeight)) p.add("height_weight must be finite, got ", heightWeight);
     if (!std::isfinite(fallReward)) p.add("fall_reward must be finite, got ", fallReward);
+    if (!std::isfinite(stepBonus)) p.add("step_bonus must be finite, got ", stepBonus);
     p.requirePositive("max_forward_pitch", maxForwardPitch);
     p.requirePositive("max_backward_pitch", maxBackwardPitch);
     p.requirePositive("success_tolerance", successTolerance);
@@ -207,9 +214,9 @@ class StandUpTask {
   [[nodiscard]] bool success() const noexcept { return outcome_ == StandUpOutcome::Stood; }
   [[nodiscard]] std::string name() const { return "HOAP1-StandUp"; }
 
-  /// The height term of the reward at chest height y (m).
+  /// The reward of a step that does not fall, at chest height y (m).
   [[nodiscard]] double heightReward(double y) const noexcept {
-    return -params_.heightWeight * (params_.lStand - y) / (params_.lStand - params_.lDown);
+    return params_.stepBonus - params_.heightWeight * (params_.lStand - y) / (params_.lStand - params_.lDown);
   }
   /// The fall test on one observation.
   [[nodiscard]] bool isFall(const SagittalObservation& o) const noexcept {

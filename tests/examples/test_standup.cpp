@@ -131,6 +131,12 @@ TEST_CASE("StandUpTask: reward values", "[standup]") {
   CHECK(tr.reward == Approx(-(0.35 - task.observation().chestHeight) / 0.15));
   CHECK(tr.reward < -0.6);
   CHECK(tr.reward > -0.9);
+
+  StandUpParams bonus;
+  bonus.stepBonus = 1.0;
+  const StandUpTask shifted(bonus);
+  CHECK(shifted.heightReward(0.35) == Approx(1.0));
+  CHECK(shifted.heightReward(0.20) == Approx(0.0).margin(1e-15));
 }
 
 TEST_CASE("StandUpTask: a scripted fast extension falls backwards (failure)", "[standup]") {
@@ -256,6 +262,7 @@ TEST_CASE("StandUpTask: bad parameters are listed in one message", "[standup]") 
   p.startAngles = {0.0, 1.0};
   p.lStand = 0.1;
   p.balanceSeconds = 20.0;
+  p.stepBonus = std::nan("");
   try {
     StandUpTask t(p);
     FAIL("no exception");
@@ -264,6 +271,7 @@ TEST_CASE("StandUpTask: bad parameters are listed in one message", "[standup]") 
     CHECK(m.find("start_angles must hold 3 angles") != std::string::npos);
     CHECK(m.find("l_stand must be finite and > l_down") != std::string::npos);
     CHECK(m.find("balance_seconds must be in [0, trial_seconds") != std::string::npos);
+    CHECK(m.find("step_bonus must be finite") != std::string::npos);
   }
 }
 
