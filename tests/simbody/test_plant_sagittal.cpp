@@ -114,6 +114,30 @@ TEST_CASE("SagittalHumanoid: armature adds a rotor disc per motor about each pin
   CHECK(trunk.norm() == Approx(0.0).margin(1e-15));
 }
 
+TEST_CASE("SagittalHumanoid: ramped targets keep the servo torque continuous", "[simbody][plant]") {
+  for (const bool ramp : {true, false}) {
+    INFO("rampTargets " << ramp);
+    SagittalHumanoidOptions o = chairOptions();
+    o.plant.rampTargets = ramp;
+    SagittalHumanoid plant(hoap1(), o);
+    const Eigen::Vector3d seated = plant.sagittalOptions().initialAngles;
+    REQUIRE(plant.step(seated));
+    Eigen::VectorXd before, after, target;
+    plant.servoTorques(before);
+    const Eigen::Vector3d jump = seated + Eigen::Vector3d(-0.05, 0.02, 0.01);
+    REQUIRE(plant.setTargets(jump));
+    plant.servoTorques(after);
+    plant.targets(target);
+    CHECK((target - jump).norm() == 0.0);
+    for (int i = 0; i < 3; ++i) {
+      // Without the ramp the torque jumps by kp * delta (nothing saturates here).
+      const double kp = plant.options().gainsFor(plant.jointNames()[static_cast<std::size_t>(i)]).kp;
+      CHECK(after[i] - before[i] ==
+            Approx(ramp ? 0.0 : kp * (jump[i] - seated[i])).margin(1e-12));
+    }
+  }
+}
+
 TEST_CASE("SagittalHumanoid: seated with constant targets stays seated 10 s", "[simbody][plant]") {
   SagittalHumanoid plant(hoap1(), chairOptions());
   const SagittalObservation start = plant.observe();

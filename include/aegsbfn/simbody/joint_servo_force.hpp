@@ -35,14 +35,25 @@ class JointServoForce : public SimTK::Force::Custom::Implementation {
   };
 
   /// @param initialTargets target angles of the default State, rad (one per joint)
+  /// @param ramp > 0: a new target is approached linearly over this many
+  ///        seconds from the previous one (see beginRamp); 0: targets jump
   JointServoForce(const SimTK::GeneralForceSubsystem& forces,
                   const SimTK::SimbodyMatterSubsystem& matter, std::vector<Joint> joints,
-                  const SimTK::Vector& initialTargets)
-      : forces_(forces), matter_(matter), joints_(std::move(joints)) {
+                  const SimTK::Vector& initialTargets, double ramp = 0.0)
+      : forces_(forces), matter_(matter), joints_(std::move(joints)), ramp_(ramp) {
     const int n = size();
-    initial_.resize(3 * n);
+    initial_.resize(4 * n + 1);
     initial_ = 0.0;
-    for (int i = 0; i < n; ++i) initial_[i] = initialTargets[i];
+    for (int i = 0; i < n; ++i) initial_[i] = initial_[3 * n + i] = initialTargets[i];
+    initial_[4 * n] = -1e300;  // no ramp in progress
+  }
+
+  /// Before a new command is written into `c` at time t: the current target
+  /// angles become the ramp's start (state layout [q_t, u_t, tau_ff, q_start, t_start]).
+  void beginRamp(SimTK::Vector& c, double t) const {
+    const int n = size();
+    for (int i = 0; i < n; ++i) c[3 * n + i] = c[i];
+    c[4 * n] = t;
   }
 
   [[nodiscard]] int size() const noexcept { return static_cast<int>(joints_.size()); }
@@ -83,7 +94,12 @@ class JointServoForce : public SimTK::Force::Custom::Implementation {
     const double q = mb.getOneQ(s, SimTK::MobilizerQIndex(0));
     const double u = mb.getOneU(s, SimTK::MobilizerUIndex(0));
     const int n = size();
-    const double uDes = std::clamp(j.kp / j.kd * (c[i] - q) + c[n + i], -j.maxVelocity,
+    double target = c[i];
+    if (ramp_ > 0.0) {
+      const double r = std::clamp((s.getTime() - c[4 * n]) / ramp_, 0.0, 1.0);
+      target = c[3 * n + i] + r * (c[i] - c[3 * n + i]);
+    }
+    const double uDes = std::clamp(j.kp / j.kd * (target - q) + c[n + i], -j.maxVelocity,
                                    j.maxVelocity);
     return std::clamp(j.kd * (uDes - u) + c[2 * n + i], -j.effort, j.effort);
   }
@@ -91,6 +107,7 @@ class JointServoForce : public SimTK::Force::Custom::Implementation {
   const SimTK::GeneralForceSubsystem& forces_;
   const SimTK::SimbodyMatterSubsystem& matter_;
   std::vector<Joint> joints_;
+  double ramp_ = 0.0;
   SimTK::Vector initial_;
   mutable SimTK::DiscreteVariableIndex index_;  // set once, at realizeTopology
 };

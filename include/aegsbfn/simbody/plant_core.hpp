@@ -133,7 +133,9 @@ class PlantCore {
              current[n + i] == (command.velocities.size() ? command.velocities[i] : 0.0) &&
              current[2 * n + i] == (command.feedforward.size() ? command.feedforward[i] : 0.0);
     if (same) return s;  // re-initializing the integrator costs extra realizations
-    SimTK::Vector& c = servo_->updCommand(integ_->updAdvancedState());
+    SimTK::State& advanced = integ_->updAdvancedState();
+    SimTK::Vector& c = servo_->updCommand(advanced);
+    if (options_.rampTargets) servo_->beginRamp(c, advanced.getTime());
     for (int i = 0; i < n; ++i) {
       c[i] = command.positions[i];
       c[n + i] = command.velocities.size() ? command.velocities[i] : 0.0;
@@ -605,7 +607,8 @@ class PlantCore {
                         s.limits.velocity});
       servoMobod_.push_back(mobod_[static_cast<std::size_t>(s.body)]);
     }
-    servo_ = new JointServoForce(forces_, matter_, std::move(joints), initialTargets);
+    servo_ = new JointServoForce(forces_, matter_, std::move(joints), initialTargets,
+                                 options_.rampTargets ? options_.controlStep : 0.0);
     Force::Custom(forces_, servo_);  // the force owns the implementation
 
     std::vector<PenaltyContactForce::Sphere> spheres;

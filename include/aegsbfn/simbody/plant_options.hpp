@@ -128,6 +128,13 @@ struct PlantOptions {
   /// stands for. Simbody has no joint armature, so this approximation also
   /// couples the disc to the parent's rotation (docs/simulation.md). 0 = none.
   double armature = 0.0;
+  /// If true, a new target angle is approached linearly over the control
+  /// period that follows it (q_t goes from the previous target to the new
+  /// one), as servo firmware interpolates set-points; the servo torque is
+  /// then continuous in time. Fewer integrator steps when targets move
+  /// every period (docs/simulation.md, "Speed"); the target is reached one
+  /// period later (on average half a period of extra lag).
+  bool rampTargets = false;
 
   [[nodiscard]] ServoGains gainsFor(std::string_view joint) const {
     for (const auto& g : gains)

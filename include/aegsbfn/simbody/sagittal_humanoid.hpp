@@ -222,12 +222,14 @@ struct SagittalHumanoidOptions {
   /// Lumped-pair gains (SIMBODY-NOTES.md, planar model): kp 40/40/30,
   /// kd 1/1/0.5; the seat of models/hoap1/chair.urdf (top at 0.108 m,
   /// x in [-0.15, 0], y in [-0.065, 0.065], chair frame = world);
-  /// armature 2.5e-3 kg m^2 per motor (5e-3 per lumped pair) and SE-Euler2
-  /// accuracy 3e-2, the speed levers of docs/simulation.md, "Speed".
+  /// armature 2.5e-3 kg m^2 per motor (5e-3 per lumped pair), SE-Euler2
+  /// accuracy 3e-2 and targets ramped over the control period, the speed
+  /// levers of docs/simulation.md, "Speed".
   [[nodiscard]] static PlantOptions defaultPlantOptions() {
     PlantOptions o;
     o.armature = 2.5e-3;
     o.accuracy = 3e-2;
+    o.rampTargets = true;
     o.defaultGains = {40.0, 1.0};
     o.gains = {{"ankle_pitch", {30.0, 0.5}}};
     o.chair.present = true;
