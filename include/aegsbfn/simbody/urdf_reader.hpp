@@ -387,9 +387,26 @@ inline void checkTree(const RobotModel& model, std::vector<std::string>& problem
 /// @throws std::runtime_error naming the source, each offending element and the problem
 [[nodiscard]] inline RobotModel parseUrdf(std::string_view xmlText, std::string_view sourceName) {
   using namespace urdf_detail;
+  // Debian's SimTK bundles TinyXML built with assertions, and it has two
+  // weaknesses on damaged text (found by tests/fuzz/fuzz_urdf.cpp): a
+  // processing instruction cut off at the end ("<?xml ") hits assert(0) and
+  // aborts, and text ending inside a start tag is read a few bytes past its
+  // terminating NUL. Reject the first (and NUL bytes, at which TinyXML would
+  // silently stop) here, and hand TinyXML a NUL-padded copy for the second.
+  if (const auto nul = xmlText.find('\0'); nul != std::string_view::npos)
+    throw std::runtime_error(concat(sourceName, ": not well-formed XML: a NUL byte at offset ", nul));
+  for (std::size_t at = xmlText.find("<?"); at != std::string_view::npos;
+       at = xmlText.find("<?", at + 2)) {
+    if (xmlText.find("?>", at + 2) == std::string_view::npos)
+      throw std::runtime_error(concat(sourceName, ": not well-formed XML: the processing "
+                                                  "instruction at offset ",
+                                      at, " is not closed by '?>'"));
+  }
+  std::string padded(xmlText);
+  padded.append(16, '\0');
   SimTK::Xml::Document doc;
   try {
-    doc.readFromString(std::string(xmlText));
+    doc.readFromString(padded.c_str());
   } catch (const std::exception& e) {
     throw std::runtime_error(concat(sourceName, ": not well-formed XML: ", e.what()));
   }
