@@ -59,6 +59,7 @@ struct Variant {
   const char* name;
   PlantIntegrator integ = PlantIntegrator::SemiExplicitEuler2;
   double acc = 3e-2, vt = 0.03, armature = 2.5e-3, stiffness = 1e6;
+  bool ramp = true;
 };
 
 SagittalHumanoidOptions sagittalOptions(const Variant& v) {
@@ -69,6 +70,7 @@ SagittalHumanoidOptions sagittalOptions(const Variant& v) {
   o.plant.contact.transitionVelocity = v.vt;
   o.plant.contact.stiffness = v.stiffness;
   o.plant.armature = v.armature;
+  o.plant.rampTargets = v.ramp;
   return o;
 }
 
@@ -94,9 +96,10 @@ int main(int argc, char** argv) try {
   // ---- sagittal: integrators and friction transition velocity
   const PlantIntegrator rkm = PlantIntegrator::RungeKuttaMerson;
   const Variant variants[] = {
-      {"default: SE-Euler2 3e-2, armature 2.5e-3"},
+      {"default: SE-Euler2 3e-2, armature 2.5e-3, ramp"},
+      {"no target ramp", PlantIntegrator::SemiExplicitEuler2, 3e-2, 0.03, 2.5e-3, 1e6, false},
       {"armature 0 (no rotor inertia)", PlantIntegrator::SemiExplicitEuler2, 3e-2, 0.03, 0.0},
-      {"armature 0, accuracy 1e-2 (the old default)", PlantIntegrator::SemiExplicitEuler2, 1e-2, 0.03, 0.0},
+      {"before: 1e-2, no armature, no ramp", PlantIntegrator::SemiExplicitEuler2, 1e-2, 0.03, 0.0, 1e6, false},
       {"accuracy 1e-2", PlantIntegrator::SemiExplicitEuler2, 1e-2},
       {"accuracy 5e-2", PlantIntegrator::SemiExplicitEuler2, 5e-2},
       {"vt 0.05", PlantIntegrator::SemiExplicitEuler2, 3e-2, 0.05},
