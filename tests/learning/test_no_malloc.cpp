@@ -35,6 +35,22 @@ bool countNews = false;
 long news = 0;
 }  // namespace
 
+// The counting operator new is left out under AddressSanitizer, whose own
+// operator new/delete pairing checks would otherwise report the replacement's
+// free() as a mismatch for blocks allocated elsewhere; Eigen's malloc check
+// still runs there, and the plain builds count every operator new.
+#if defined(__SANITIZE_ADDRESS__)
+#define AEGSBFN_TEST_COUNT_NEW 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define AEGSBFN_TEST_COUNT_NEW 0
+#endif
+#endif
+#ifndef AEGSBFN_TEST_COUNT_NEW
+#define AEGSBFN_TEST_COUNT_NEW 1
+#endif
+
+#if AEGSBFN_TEST_COUNT_NEW
 // g++ cannot see that the replaced operator new returns malloc memory.
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"
@@ -46,6 +62,7 @@ void* operator new(std::size_t n) {
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#endif
 
 using namespace aegsbfn;
 
