@@ -69,9 +69,9 @@ TEMPLATE_LIST_TEST_CASE("Position IK reaches seeded targets across the HOAP-1 le
         std::cout << "HOAP-1 IK side " << int(side) << " dir " << int(dir)
                   << (stamping ? " stamping" : " full") << ": " << converged << "/" << trials
                   << " converged, most iterations " << worst << "\n";
-        // Local IK from one fixed start: a few targets in the full range end in
-        // a limit corner (Stalled); none may in the stamping range.
-        CHECK(converged >= (stamping ? trials - 1 : trials * 95 / 100));
+        // From one fixed start a local method ends a few full-range targets
+        // in a limit corner; the restarts must reach every one of them.
+        CHECK(converged == trials);
       }
     }
 }
@@ -148,11 +148,20 @@ TEST_CASE("Position IK stops at the iteration cap and says so", "[kinematics][ik
                                    params);
   Vector<double, 6> q0 = Vector<double, 6>::Zero();
   q0[3] = 0.5;
-  const auto res = solver.solve(Eigen::Vector3d(0.03, 0.039, -0.2), q0);
+  // maxIterations caps each attempt; the result counts the steps of all
+  // attempts (the first plus params.restarts more).
+  params.restarts = 0;
+  const PositionIkSolver<6> single(hoap1LegChain(LegSide::Left, LegDirection::PelvisToFoot),
+                                   params);
+  const auto res = single.solve(Eigen::Vector3d(0.03, 0.039, -0.2), q0);
   CHECK_FALSE(res.converged);
   CHECK(res.reason == IkStopReason::IterationLimit);
   CHECK(res.iterations == 2);
   CHECK(toString(res.reason) == "IterationLimit");
+  const auto withRestarts = solver.solve(Eigen::Vector3d(0.03, 0.039, -0.2), q0);
+  CHECK_FALSE(withRestarts.converged);
+  CHECK(withRestarts.reason == IkStopReason::IterationLimit);
+  CHECK(withRestarts.iterations == 2 * (1 + PositionIkParameters{}.restarts));
 }
 
 TEST_CASE("Position IK parameters and inputs are validated", "[kinematics][ik]") {

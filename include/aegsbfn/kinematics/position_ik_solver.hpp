@@ -62,6 +62,10 @@ struct PositionIkParameters {
   double maxTaskStep = 0.02;  ///< m, cap on |dP| per step
   double maxJointStep = 0.2;  ///< rad, cap on each |dtheta_i| per step
   int stallIterations = 10;   ///< steps without progress before giving up
+  /// Extra attempts from spread-out starting angles when a solve stalls or
+  /// hits the iteration cap (a local method can end in a joint-limit corner
+  /// although the target is reachable); the best attempt is returned.
+  int restarts = 8;
   double stallImprovement =
       1e-9;  ///< m, a decrease of the residual smaller than this is no progress
   SingularityRobustParameters inverse;  ///< k0, w0 of eq. (19)
@@ -74,6 +78,7 @@ struct PositionIkParameters {
     problems.requirePositive("maxTaskStep", maxTaskStep);
     problems.requirePositive("maxJointStep", maxJointStep);
     if (stallIterations < 1) problems.add("stallIterations must be >= 1, got ", stallIterations);
+    if (restarts < 0) problems.add("restarts must be >= 0, got ", restarts);
     if (!(std::isfinite(stallImprovement) && stallImprovement >= 0.0))
       problems.add("stallImprovement must be finite and >= 0, got ", stallImprovement);
     if (!(std::isfinite(inverse.k0) && inverse.k0 >= 0.0))
@@ -111,7 +116,11 @@ class PositionIkSolver {
   explicit PositionIkSolver(Chain chain, const PositionIkParameters& params = {})
       : params_((params.validate(), params)), chain_(std::move(chain)), inverse_(params.inverse) {}
 
-  /// Solves p_tip(q) = target from q0 (clamped into the limits first).
+  /// Solves p_tip(q) = target from q0 (clamped into the limits first). If
+  /// that attempt stalls or hits the iteration cap, up to params.restarts
+  /// more start from angles spread deterministically over the joint ranges;
+  /// the first that converges (or else the one with the least residual) is
+  /// returned, with the iterations of all attempts counted.
   /// @param target p*, m, in the chain's base frame.
   /// @param q0 starting joint angles, rad.
   /// @param ws a workspace of this chain (reused; no allocation with fixed Dofs).
@@ -124,6 +133,43 @@ class PositionIkSolver {
     if (!target.allFinite() || !q0.allFinite())
       throwInvalidArgument("PositionIkSolver::solve", "target and q0 must be finite");
     const Vector3 goal = target;
+    JointVector start = q0;
+    Result best = solveFrom(goal, start, ws);
+    int iterations = best.iterations;
+    for (int k = 1; k <= params_.restarts && !best.converged &&
+                    best.reason != IkStopReason::Unreachable;
+         ++k) {
+      // Golden-ratio fractions of each joint's range: a different,
+      // well-spread start for every attempt and joint.
+      for (Index i = 0; i < chain_.dofs(); ++i) {
+        const double f = std::fmod(0.5 + 0.6180339887498949 * double(k) +
+                                       0.41421356237309515 * double(i * k),
+                                   1.0);
+        start[i] = chain_.lowerLimits()[i] +
+                   Scalar(0.05 + 0.9 * f) * (chain_.upperLimits()[i] - chain_.lowerLimits()[i]);
+      }
+      Result attempt = solveFrom(goal, start, ws);
+      iterations += attempt.iterations;
+      if (attempt.converged || attempt.residual < best.residual) best = attempt;
+    }
+    best.iterations = iterations;
+    return best;
+  }
+
+  /// As above with a temporary workspace (allocates only with Dynamic Dofs).
+  template <class TDerived, class QDerived>
+  [[nodiscard]] Result solve(const Eigen::MatrixBase<TDerived>& target,
+                             const Eigen::MatrixBase<QDerived>& q0) const {
+    Workspace ws = chain_.makeWorkspace();
+    return solve(target, q0, ws);
+  }
+
+  [[nodiscard]] const Chain& chain() const noexcept { return chain_; }
+  [[nodiscard]] const PositionIkParameters& parameters() const noexcept { return params_; }
+
+ private:
+  /// One local attempt from q0.
+  Result solveFrom(const Vector3& goal, const JointVector& q0, Workspace& ws) const {
     Result res;
     res.q = chain_.clampToLimits(q0);
     Vector3 error = goal - chain_.forwardKinematics(res.q, ws).translation();
@@ -178,18 +224,6 @@ class PositionIkSolver {
     return res;
   }
 
-  /// As above with a temporary workspace (allocates only with Dynamic Dofs).
-  template <class TDerived, class QDerived>
-  [[nodiscard]] Result solve(const Eigen::MatrixBase<TDerived>& target,
-                             const Eigen::MatrixBase<QDerived>& q0) const {
-    Workspace ws = chain_.makeWorkspace();
-    return solve(target, q0, ws);
-  }
-
-  [[nodiscard]] const Chain& chain() const noexcept { return chain_; }
-  [[nodiscard]] const PositionIkParameters& parameters() const noexcept { return params_; }
-
- private:
   PositionIkParameters params_;
   Chain chain_;
   Inverse inverse_;
