@@ -1,7 +1,12 @@
 #!/usr/bin/env bash
 # Installs the Debian packages aegsbfn needs to build everything and run
-# its tests, examples and benchmarks. Run as root on Debian 12.
+# its tests, examples and benchmarks, on Debian 12.
 set -euo pipefail
+# Root installs directly (as CI and a fresh machine do); anyone else goes
+# through sudo.
+if [ "$(id -u)" -ne 0 ]; then
+  exec sudo bash "$0" "$@"
+fi
 export DEBIAN_FRONTEND=noninteractive
 apt-get update
 apt-get install -y --no-install-recommends \
