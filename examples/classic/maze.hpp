@@ -112,10 +112,9 @@ class Maze {
 
   State reset(RandomStream& rng) {
     const Params& p = params_;
-    x_ = p.startX + rng.uniform(-p.startNoise, p.startNoise);
-    y_ = p.startY + rng.uniform(-p.startNoise, p.startNoise);
-    steps_ = 0;
-    reachedGoal_ = false;
+    const double x = p.startX + rng.uniform(-p.startNoise, p.startNoise);
+    const double y = p.startY + rng.uniform(-p.startNoise, p.startNoise);
+    setPosition(x, y);
     return observation();
   }
 

@@ -71,10 +71,7 @@ class MountainCarContinuous {
   }
 
   State reset(RandomStream& rng) {
-    position_ = rng.uniform(-0.6, -0.4);
-    velocity_ = 0.0;
-    steps_ = 0;
-    reachedGoal_ = false;
+    setState(rng.uniform(-0.6, -0.4), 0.0);
     return observation();
   }
 

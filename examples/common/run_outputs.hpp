@@ -7,21 +7,20 @@
 // Thread safety: not thread-safe; used from main() only.
 #pragma once
 
-#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
-#include <system_error>
 #include <utility>
 #include <vector>
 
-#include <fcntl.h>
-#include <unistd.h>
+#include "aegsbfn/io/atomic_file.hpp"
+#include "aegsbfn/io/monitor_writer.hpp"
 
 namespace aegsbfn::examples {
 
@@ -33,57 +32,14 @@ inline std::string jsonNumber(double v) {
   return std::string(buffer, res.ptr);
 }
 
-inline std::string jsonString(std::string_view s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char u[8];
-      std::snprintf(u, sizeof u, "\\u%04x", static_cast<unsigned>(c));
-      out += u;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
+using io::jsonString;
 
-/// Replaces path with text atomically and durably; std::system_error on failure
-/// (the temporary file is removed, an existing file is left as it was).
+/// Replaces path with text atomically and durably (io::writeFileAtomically);
+/// std::system_error on failure, with the previous file left as it was.
 inline void writeTextAtomically(const std::filesystem::path& path, std::string_view text) {
-  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
-  const std::string temp = (dir / (path.filename().string() + "." + std::to_string(::getpid()) + ".tmp")).string();
-  auto fail = [&](const char* what) {
-    const int err = errno ? errno : EIO;
-    ::unlink(temp.c_str());
-    throw std::system_error(err, std::generic_category(),
-                            std::string(what) + " '" + path.string() + "'");
-  };
-  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) fail("cannot create a temporary file for");
-  std::size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      ::close(fd);
-      fail("cannot write");
-    }
-    done += std::size_t(n);
-  }
-  if (::fsync(fd) != 0) {
-    ::close(fd);
-    fail("cannot fsync");
-  }
-  if (::close(fd) != 0) fail("cannot close");
-  if (::rename(temp.c_str(), path.c_str()) != 0) fail("cannot rename into");
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
+  io::writeFileAtomically(
+      path, std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(text.data()),
+                                          text.size()));
 }
 
 /// A flat JSON object built field by field, in insertion order.

@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
     unsigned seed;
     fs::path dir;
   };
-  std::vector<Run> todo;
+  std::vector<Run> pending;
   for (const auto& m : methods)
     for (unsigned s : seeds) {
       const fs::path dir = fs::path(out) / m / seedFolder(s);
@@ -108,15 +108,15 @@ int main(int argc, char** argv) {
         continue;
       }
       if (fs::exists(dir)) fs::rename(dir, dir.string() + ".incomplete-" + std::to_string(::getpid()));
-      todo.push_back({m, s, dir});
+      pending.push_back({m, s, dir});
     }
 
   std::map<pid_t, Run> running;
   int failures = 0;
   std::size_t next = 0;
-  while (next < todo.size() || !running.empty()) {
-    while (next < todo.size() && int(running.size()) < jobs) {
-      const Run& r = todo[next++];
+  while (next < pending.size() || !running.empty()) {
+    while (next < pending.size() && int(running.size()) < jobs) {
+      const Run& r = pending[next++];
       fs::create_directories(r.dir.parent_path());
       std::vector<std::string> args{exe.string(), "--growth", r.method, "--seed", std::to_string(r.seed),
                                     "--out", r.dir.string()};
@@ -150,6 +150,6 @@ int main(int argc, char** argv) {
     std::cout << (ok ? "done  " : "FAIL  ") << it->second.dir.string() << "\n" << std::flush;
     running.erase(it);
   }
-  std::cout << todo.size() - std::size_t(failures) << " of " << todo.size() << " runs finished\n";
+  std::cout << pending.size() - std::size_t(failures) << " of " << pending.size() << " runs finished\n";
   return failures ? 1 : 0;
 }

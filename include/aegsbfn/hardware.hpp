@@ -3,4 +3,5 @@
 #pragma once
 
 #include "aegsbfn/hardware/joint_hardware.hpp"
+#include "aegsbfn/hardware/joint_lifecycle.hpp"
 #include "aegsbfn/hardware/loopback_joints.hpp"

@@ -21,6 +21,7 @@
 #include "aegsbfn/core/config.hpp"
 #include "aegsbfn/core/error.hpp"
 #include "aegsbfn/hardware/joint_hardware.hpp"
+#include "aegsbfn/hardware/joint_lifecycle.hpp"
 
 namespace aegsbfn {
 
@@ -50,34 +51,18 @@ class LoopbackJoints {
 
   [[nodiscard]] const std::vector<std::string>& jointNames() const noexcept { return names_; }
 
-  HardwareStatus configure() {
-    configured_ = true;
-    return {};
-  }
-  HardwareStatus activate() {
-    if (!configured_)
-      return HardwareStatus::failure(HardwareStatusCode::NotConfigured,
-                                     "LoopbackJoints: activate() before configure()");
-    active_ = true;
-    return {};
-  }
-  HardwareStatus deactivate() {
-    active_ = false;
-    return {};
-  }
+  HardwareStatus configure() { return lifecycle_.configure(); }
+  HardwareStatus activate() { return lifecycle_.activate(); }
+  HardwareStatus deactivate() { return lifecycle_.deactivate(); }
 
   HardwareStatus read(JointState& out) const {
-    if (!configured_)
-      return HardwareStatus::failure(HardwareStatusCode::NotConfigured,
-                                     "LoopbackJoints: read() before configure()");
+    if (HardwareStatus s = lifecycle_.requireConfigured("read()"); !s) return s;
     out = state_;
     return {};
   }
 
   HardwareStatus write(const JointCommand& command) {
-    if (!active_)
-      return HardwareStatus::failure(HardwareStatusCode::NotActive,
-                                     "LoopbackJoints: write() while not active");
+    if (HardwareStatus s = lifecycle_.requireActive("write()"); !s) return s;
     HardwareStatus s = validateJointCommand(command, size(), lower_, upper_);
     if (!s) return s;
     target_ = command.positions;
@@ -119,8 +104,7 @@ class LoopbackJoints {
   double step_;
   JointState state_;
   Eigen::VectorXd target_, rates_, feedforward_;
-  bool configured_ = false;
-  bool active_ = false;
+  JointLifecycle lifecycle_{"LoopbackJoints"};
 };
 
 static_assert(JointHardware<LoopbackJoints>, "LoopbackJoints must satisfy JointHardware");

@@ -99,8 +99,7 @@ class GullapalliActor {
     network_.evaluate(s, ws_);
     state_ = s.template cast<Scalar>();
     noise_ = noise.template cast<Scalar>();
-    for (Index j = 0; j < action_.size(); ++j)
-      action_(j) = uMax_(j) * squash(ws_.output()(j) + noise_(j));
+    squashInto(ws_.output() + noise_, action_);
     return action_;
   }
 
@@ -110,7 +109,7 @@ class GullapalliActor {
   [[nodiscard]] ActionVector greedyAction(const Eigen::MatrixBase<Derived>& s) {
     network_.evaluate(s, scratch_);
     ActionVector u(action_.size());
-    for (Index j = 0; j < u.size(); ++j) u(j) = uMax_(j) * squash(scratch_.output()(j));
+    squashInto(scratch_.output(), u);
     return u;
   }
 
@@ -152,6 +151,12 @@ class GullapalliActor {
   [[nodiscard]] const Workspace& workspace() const noexcept { return ws_; }
 
  private:
+  /// out_j = u_max_j g(x_j) (eq. 1 after the pre-squash sum).
+  template <class Derived>
+  void squashInto(const Eigen::MatrixBase<Derived>& x, ActionVector& out) const {
+    for (Index j = 0; j < out.size(); ++j) out(j) = uMax_(j) * squash(x(j));
+  }
+
   static Params checked(const Params& p, Index actionDim) {
     ProblemList problems("GullapalliActor::Params");
     p.validate(problems, actionDim);

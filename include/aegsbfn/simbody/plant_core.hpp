@@ -40,6 +40,7 @@
 #include "aegsbfn/core/config.hpp"
 #include "aegsbfn/core/error.hpp"
 #include "aegsbfn/hardware/joint_hardware.hpp"
+#include "aegsbfn/hardware/joint_lifecycle.hpp"
 #include "aegsbfn/simbody/external_push_force.hpp"
 #include "aegsbfn/simbody/joint_servo_force.hpp"
 #include "aegsbfn/simbody/penalty_contact_force.hpp"
@@ -76,26 +77,12 @@ class PlantCore {
 
   // ---------------------------------------------------------- JointHardware
   [[nodiscard]] const std::vector<std::string>& jointNames() const noexcept { return names_; }
-  HardwareStatus configure() {
-    configured_ = true;
-    return {};
-  }
-  HardwareStatus activate() {
-    if (!configured_)
-      return HardwareStatus::failure(HardwareStatusCode::NotConfigured,
-                                     "plant: activate() before configure()");
-    active_ = true;
-    return {};
-  }
-  HardwareStatus deactivate() {
-    active_ = false;
-    return {};
-  }
+  HardwareStatus configure() { return lifecycle_.configure(); }
+  HardwareStatus activate() { return lifecycle_.activate(); }
+  HardwareStatus deactivate() { return lifecycle_.deactivate(); }
   /// Joint angles, rates and servo torques at the current control instant.
   HardwareStatus read(JointState& out) const {
-    if (!configured_)
-      return HardwareStatus::failure(HardwareStatusCode::NotConfigured,
-                                     "plant: read() before configure()");
+    if (HardwareStatus s = lifecycle_.requireConfigured("read()"); !s) return s;
     out.resize(numJoints());
     jointAngles(out.positions);
     jointRates(out.velocities);
@@ -106,9 +93,7 @@ class PlantCore {
   }
   /// Stores the command for the following advance() calls (validated first).
   HardwareStatus write(const JointCommand& command) {
-    if (!active_)
-      return HardwareStatus::failure(HardwareStatusCode::NotActive,
-                                     "plant: write() while not active");
+    if (HardwareStatus s = lifecycle_.requireActive("write()"); !s) return s;
     return setCommand(command);
   }
 
@@ -688,8 +673,7 @@ class PlantCore {
   std::string vizFailure_;
   std::uint64_t steps_ = 0;
   double timeOrigin_ = 0.0;
-  bool configured_ = false;
-  bool active_ = false;
+  JointLifecycle lifecycle_{"plant"};
 };
 
 }  // namespace aegsbfn
