@@ -11,12 +11,15 @@
 // Task parameters and their readings: docs/standup.md.
 //
 // Extra outputs in --out: trajectory-trial-NNNNN.csv of the first successful
-// trial, of every --trajectory-every-th trial and of the last trial.
+// trial, of every --trajectory-every-th trial and of the last trial, and
+// trials.csv, one row of diagnostics per trial (StandUpTrialStats and the
+// outcome class; docs/standup.md), cut back and continued on --resume.
 // --replay CHECKPOINT runs one greedy trial of a saved agent, prints the
 // outcome, writes the trajectory CSV (--out, default replay.csv) and, with
 // --visualize, shows it in the Simbody visualizer.
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <numbers>
 #include <optional>
@@ -35,6 +38,30 @@ using aegsbfn::examples::ParameterTable;
 using aegsbfn::examples::RunConfig;
 using aegsbfn::examples::StandUpOutcome;
 using aegsbfn::examples::StandUpTask;
+
+/// Header of trials.csv (one row per trial; times in s, angles in rad,
+/// heights in m; seat_left_s = -1: the seat was never left).
+constexpr const char* kTrialsHeader =
+    "trial,outcome,steps,max_chest_height,seat_left_s,off_seat_s,longest_standing_s,"
+    "max_trunk_pitch,min_trunk_pitch,end_chest_height,end_trunk_pitch";
+
+/// Keeps the header and the first `rows` data rows of a trials.csv (resume);
+/// a missing file becomes a header alone.
+void cutTrialsCsv(const std::filesystem::path& file, std::uint64_t rows) {
+  std::vector<std::string> kept;
+  {
+    std::ifstream in(file);
+    std::string line;
+    while (kept.size() < rows + 1 && std::getline(in, line)) kept.push_back(line);
+  }
+  if (kept.empty()) kept.emplace_back(kTrialsHeader);
+  if (kept.size() != rows + 1)
+    throw std::runtime_error(file.string() + " holds " + std::to_string(kept.size() - 1) +
+                             " rows, fewer than the checkpoint's " + std::to_string(rows) + " trials");
+  std::ofstream out(file, std::ios::trunc);
+  for (const std::string& l : kept) out << l << '\n';
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+}
 
 std::string trajectoryName(std::uint64_t trial) {
   char buf[64];
@@ -56,6 +83,9 @@ struct StandUpSetup {
   StandUpTask::Params task;
   Noise::Params noise{.sigma = 1.0, .tau = 0.1, .dt = 0.01};
   std::int64_t trajectoryEvery = 500;
+  /// Opt-in actor eligibility trace (ActorCriticParams::actorLambda; not the
+  /// paper's): 0 = eq. 4 as the paper has it.
+  double actorLambda = 0.0;
   AgentConfig agent = [] {
     AgentConfig c;  // gamma, alpha, beta, lambda, dt and the growth defaults are the paper's
     c.uMax = {std::numbers::pi / 36.0};
@@ -75,6 +105,7 @@ struct StandUpSetup {
   std::optional<std::string> replay;
   bool visualize = false;
   std::optional<std::uint64_t> firstSuccess;
+  std::optional<std::ofstream> trialsCsv;
 
   void declare(ParameterTable& t) {
     t.add("task.dt", &task.dt, "control period, s (must equal agent.dt)");
@@ -100,6 +131,8 @@ struct StandUpSetup {
           "success: standing on the feet alone for the last this many s");
     t.add("task.trajectory_every", &trajectoryEvery,
           "write the trajectory CSV of every Nth trial (0: none; first success and last always)");
+    t.add("agent.actor_lambda", &actorLambda,
+          "actor eligibility trace, decay gamma * actor_lambda per step (0: none, the paper's eq. 4)");
     t.add("noise.sigma", &noise.sigma, "low-pass noise: stationary sd, pre-squash units");
     t.add("noise.tau", &noise.tau, "low-pass noise: filter time constant, s");
   }
@@ -135,8 +168,26 @@ struct StandUpSetup {
   template <class Agent>
   std::optional<int> beforeTraining(Agent& a, StandUpTask& t,
                                     const std::optional<std::filesystem::path>& out) {
+    try {
+      a.setActorLambda(actorLambda);
+    } catch (const std::invalid_argument& e) {
+      throw aegsbfn::examples::UsageError(std::string("agent.actor_lambda: ") + e.what());
+    }
     if (!replay) {
       if (visualize) throw aegsbfn::examples::UsageError("--visualize needs --replay");
+      if (out) {
+        const std::filesystem::path file = *out / "trials.csv";
+        std::filesystem::create_directories(*out);
+        const std::uint64_t done = a.counters().trials;  // > 0 after --resume
+        if (done > 0) {
+          cutTrialsCsv(file, done);
+          trialsCsv.emplace(file, std::ios::app);
+        } else {
+          trialsCsv.emplace(file, std::ios::trunc);
+          *trialsCsv << kTrialsHeader << '\n';
+        }
+        if (!*trialsCsv) throw std::runtime_error("cannot write " + file.string());
+      }
       return std::nullopt;
     }
     aegsbfn::io::loadAgentCheckpoint(*replay, a);
@@ -173,9 +224,25 @@ struct StandUpSetup {
     const bool first = s.success.value_or(false) && !firstSuccess;
     if (first) firstSuccess = trial;
     if (!out) return;
+    if (trialsCsv) writeTrialRow(trial, t);
     const bool every = trajectoryEvery > 0 && trial % std::uint64_t(trajectoryEvery) == 0;
     const bool last = std::int64_t(trial) == run.trials;
     if (first || every || last || trial == 1) t.recording()->writeCsv((*out / trajectoryName(trial)).string());
+  }
+
+  void writeTrialRow(std::uint64_t trial, const StandUpTask& t) {
+    const aegsbfn::examples::StandUpTrialStats& d = t.trialStats();
+    const double dt = task.dt;
+    auto seconds = [dt](std::int64_t steps) { return double(steps) * dt; };
+    char buf[512];
+    std::snprintf(buf, sizeof buf, "%llu,%s,%lld,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
+                  static_cast<unsigned long long>(trial), toString(t.trialClass()),
+                  static_cast<long long>(t.steps()), d.maxChestHeight,
+                  d.seatLeftStep < 0 ? -1.0 : seconds(d.seatLeftStep), seconds(d.offSeatSteps),
+                  seconds(d.longestStanding), d.maxTrunkPitch, d.minTrunkPitch,
+                  t.observation().chestHeight, t.observation().trunkPitch);
+    *trialsCsv << buf << std::flush;
+    if (!*trialsCsv) throw std::runtime_error("cannot write trials.csv");
   }
 
   void addSummary(JsonObject& j, const StandUpTask& t) const {

@@ -27,6 +27,12 @@
 // its feet alone (feet on the floor, nothing on the seat, no fall) for the
 // last balanceSeconds (2 s) without a break.
 //
+// Per-trial diagnostics (trialStats(), trialClass()): the highest chest, when
+// the seat was left, the time off the seat and on the feet alone, the trunk
+// pitch range, and an outcome class (stood / seated / up but not balanced /
+// fell backward / fell forward / simulation failure), so that progress shows
+// between successes (aegsbfn-standup writes them to trials.csv).
+//
 // Thread safety: one thread per object (the plant is not thread-safe).
 #pragma once
 
@@ -71,6 +77,41 @@ enum class StandUpOutcome {
   }
   return "unknown";
 }
+
+/// The outcome of a finished trial, finer than StandUpOutcome (trials.csv).
+enum class StandUpClass {
+  Running,       ///< not ended yet
+  Stood,         ///< success()
+  Seated,        ///< reached the time limit with something on the seat
+  Up,            ///< reached the time limit off the seat, but not a success
+  FellBackward,  ///< fell with the trunk pitched back (pitch < 0 at the fall)
+  FellForward,   ///< fell with the trunk pitched forward (pitch >= 0 at the fall)
+  SimFailed,     ///< the plant failed to integrate a step
+};
+
+[[nodiscard]] constexpr const char* toString(StandUpClass c) noexcept {
+  switch (c) {
+    case StandUpClass::Running: return "running";
+    case StandUpClass::Stood: return "stood";
+    case StandUpClass::Seated: return "seated";
+    case StandUpClass::Up: return "up";
+    case StandUpClass::FellBackward: return "fell_backward";
+    case StandUpClass::FellForward: return "fell_forward";
+    case StandUpClass::SimFailed: return "sim_failed";
+  }
+  return "unknown";
+}
+
+/// What the current (or just finished) trial did, over its observations
+/// from the start state on (the step of a simulation failure adds none).
+struct StandUpTrialStats {
+  double maxChestHeight = 0.0;      ///< m
+  std::int64_t seatLeftStep = -1;   ///< first step after which nothing touched the seat; -1: never
+  std::int64_t offSeatSteps = 0;    ///< steps after which nothing touched the seat
+  std::int64_t longestStanding = 0; ///< longest run of steps on the feet alone
+  double maxTrunkPitch = 0.0;       ///< rad, forward > 0
+  double minTrunkPitch = 0.0;       ///< rad
+};
 
 /// Parameters of StandUpTask (config keys task.*; docs/standup.md).
 struct StandUpParams {
@@ -195,6 +236,7 @@ class StandUpTask {
     state_ = stateOf(obs_);
     if (recorder_) recorder_->record(*plant_);
     tr.next = state_;
+    noteObservation();
     if (isFall(obs_)) {
       outcome_ = StandUpOutcome::Fell;
       tr.reward = params_.fallReward;
@@ -202,6 +244,7 @@ class StandUpTask {
       return tr;
     }
     standingSteps_ = onFeetAlone(obs_) ? standingSteps_ + 1 : 0;
+    stats_.longestStanding = std::max(stats_.longestStanding, standingSteps_);
     tr.reward = heightReward(obs_.chestHeight);
     if (steps_ >= maxSteps_) {
       tr.truncated = true;
@@ -257,6 +300,20 @@ class StandUpTask {
   [[nodiscard]] const std::string& failureMessage() const noexcept { return failure_; }
   /// Control steps of the current trial.
   [[nodiscard]] std::int64_t steps() const noexcept { return steps_; }
+  /// The current trial's diagnostics (see StandUpTrialStats).
+  [[nodiscard]] const StandUpTrialStats& trialStats() const noexcept { return stats_; }
+  /// The outcome class of the trial (Running until it ends).
+  [[nodiscard]] StandUpClass trialClass() const noexcept {
+    switch (outcome_) {
+      case StandUpOutcome::Running: return StandUpClass::Running;
+      case StandUpOutcome::Stood: return StandUpClass::Stood;
+      case StandUpOutcome::TimedOut: return obs_.onSeat ? StandUpClass::Seated : StandUpClass::Up;
+      case StandUpOutcome::Fell:
+        return obs_.trunkPitch < 0.0 ? StandUpClass::FellBackward : StandUpClass::FellForward;
+      case StandUpOutcome::SimFailed: return StandUpClass::SimFailed;
+    }
+    return StandUpClass::Running;
+  }
   /// Consecutive steps, up to now, standing on the feet alone.
   [[nodiscard]] std::int64_t standingSteps() const noexcept { return standingSteps_; }
   /// Action components clipped to +-uMax / targets clamped to a joint limit,
@@ -287,6 +344,20 @@ class StandUpTask {
     standingSteps_ = 0;
     outcome_ = StandUpOutcome::Running;
     failure_.clear();
+    stats_ = StandUpTrialStats{};
+    stats_.maxChestHeight = obs_.chestHeight;
+    stats_.maxTrunkPitch = stats_.minTrunkPitch = obs_.trunkPitch;
+  }
+
+  /// Adds the observation after step steps_ to the trial's diagnostics.
+  void noteObservation() noexcept {
+    stats_.maxChestHeight = std::max(stats_.maxChestHeight, obs_.chestHeight);
+    stats_.maxTrunkPitch = std::max(stats_.maxTrunkPitch, obs_.trunkPitch);
+    stats_.minTrunkPitch = std::min(stats_.minTrunkPitch, obs_.trunkPitch);
+    if (!obs_.onSeat) {
+      ++stats_.offSeatSteps;
+      if (stats_.seatLeftStep < 0) stats_.seatLeftStep = steps_;
+    }
   }
 
   [[nodiscard]] bool standsAtEnd() const noexcept {
@@ -304,6 +375,7 @@ class StandUpTask {
   std::int64_t maxSteps_ = 0, balanceSteps_ = 0, steps_ = 0, standingSteps_ = 0;
   StandUpOutcome outcome_ = StandUpOutcome::Running;
   std::string failure_;
+  StandUpTrialStats stats_;
   std::uint64_t actionClips_ = 0, targetClamps_ = 0;
 };
 

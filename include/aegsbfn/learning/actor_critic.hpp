@@ -197,6 +197,20 @@ class ActorCritic {
     return critic_.valueAt(s);
   }
 
+  /// Sets ActorCriticParams::actorLambda (the opt-in actor trace, decay
+  /// gamma * lambda per step). Call between trials (the trace restarts at
+  /// the next beginTrial). Throws std::invalid_argument outside [0, 1] or if
+  /// gamma * lambda = 1; nothing changes then.
+  void setActorLambda(double lambda) {
+    Params p = params_;
+    p.actorLambda = lambda;
+    ProblemList problems("ActorCritic::setActorLambda");
+    p.validate(problems, actor_.actionDim());
+    problems.throwIfAny();
+    actor_.setTraceDecay(p.actor().traceDecay);
+    params_ = std::move(p);
+  }
+
   // ------------------------------------------------------------ state access
   [[nodiscard]] const Params& params() const noexcept { return params_; }
   [[nodiscard]] Index stateDim() const noexcept { return critic_.network().stateDim(); }

@@ -26,19 +26,30 @@ struct ActorCriticParams {
   /// u_max_j (eq. 1), action units: one entry for every dimension, or one per
   /// dimension. Default pi/36 (the stand-up experiment, rad per step).
   std::vector<double> uMax{3.14159265358979323846 / 36.0};
+  /// Opt-in actor eligibility trace (not in the paper): the actor's trace
+  /// decays by gamma * actorLambda per step (GullapalliParams::traceDecay),
+  /// in [0, 1]; 0 (default): eq. 4 as the paper has it.
+  double actorLambda = 0.0;
   /// Order of eqs. 5 and 6 within a step (default: the paper's).
   TraceUpdateOrder traceOrder = TraceUpdateOrder::AfterValueUpdate;
 
   [[nodiscard]] TdLambdaParams critic() const {
     return TdLambdaParams{gamma, beta, lambda, traceOrder};
   }
-  [[nodiscard]] GullapalliParams actor() const { return GullapalliParams{alpha, uMax}; }
+  [[nodiscard]] GullapalliParams actor() const {
+    return GullapalliParams{alpha, uMax, gamma * actorLambda};
+  }
 
   /// Adds every problem to the list.
   /// @param actionDim the actor's action dimension (for uMax).
   void validate(ProblemList& problems, Index actionDim) const {
     critic().validate(problems);
-    actor().validate(problems, actionDim);
+    GullapalliParams a = actor();
+    if (!(actorLambda >= 0.0 && actorLambda <= 1.0)) {
+      problems.add("actorLambda must be in [0, 1], got ", actorLambda);
+      a.traceDecay = 0.0;
+    }
+    a.validate(problems, actionDim);
     problems.requirePositive("dt", dt);
   }
 };

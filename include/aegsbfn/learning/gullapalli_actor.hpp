@@ -6,6 +6,13 @@
 //   g(x)   = 2 / (1 + exp(-x)) - 1   ( = tanh(x/2), onto (-1, 1) )
 //   w_ij  <- w_ij + alpha delta(t) n_j(t) b_i(s(t))                    (4)
 //
+// Opt-in (traceDecay > 0; default 0 is eq. 4 as above): an eligibility
+// trace per unit and output (Doya 2000, continuous actor-critic), kept in the
+// network's unit table (eligibility(), N x ActionDim; zeroed at beginTrial):
+//   e_ij  <- traceDecay * e_ij + n_j(t) b_i(s(t))
+//   w_ij  <- w_ij + alpha delta(t) e_ij
+// so a TD error is also credited to the noise of earlier steps.
+//
 // The noise n(t) is given by the caller (the agent draws it from its
 // NoisePolicy); the update correlates it with the TD error: noise that led
 // to a better-than-expected outcome is built into the weights. The growth
@@ -36,9 +43,14 @@ struct GullapalliParams {
   /// u_max_j, the action bound per dimension (action units, e.g. rad per
   /// step): one entry applies to every dimension, else one per dimension.
   std::vector<double> uMax{3.14159265358979323846 / 36.0};
+  /// Decay per step of the actor's eligibility trace, in [0, 1); 0 (default):
+  /// no trace, eq. 4 as the paper has it.
+  double traceDecay = 0.0;
 
   /// @param actionDim the actor's number of outputs.
   void validate(ProblemList& problems, Index actionDim) const {
+    if (!(traceDecay >= 0.0 && traceDecay < 1.0))
+      problems.add("traceDecay must be in [0, 1), got ", traceDecay);
     if (!(std::isfinite(alpha) && alpha >= 0.0))
       problems.add("alpha must be finite and >= 0, got ", alpha);
     if (uMax.size() != 1 && Index(uMax.size()) != actionDim)
@@ -86,8 +98,19 @@ class GullapalliActor {
   /// g(x) = 2 / (1 + exp(-x)) - 1, computed as tanh(x/2).
   [[nodiscard]] static Scalar squash(Scalar x) noexcept { return std::tanh(x / Scalar(2)); }
 
-  /// Trial start: the growth policy's beginTrial.
-  void beginTrial() { growth_.beginTrial(network_); }
+  /// Trial start: the growth policy's beginTrial; with a trace, e = 0.
+  void beginTrial() {
+    if (params_.traceDecay > 0.0) network_.eligibility().setZero();
+    growth_.beginTrial(network_);
+  }
+
+  /// Sets the trace decay (GullapalliParams::traceDecay); call between
+  /// trials. Throws std::invalid_argument outside [0, 1).
+  void setTraceDecay(double decay) {
+    Params p = params_;
+    p.traceDecay = decay;
+    params_ = checked(p, network_.outDim());
+  }
 
   /// eq. 1: evaluates the network at s(t) and returns u(t) for noise n(t).
   /// The evaluation and n are kept for update() and grow().
@@ -113,13 +136,23 @@ class GullapalliActor {
     return u;
   }
 
-  /// eq. 4 with the basis and noise of the last act().
+  /// eq. 4 with the basis and noise of the last act() (with a trace: the
+  /// trace gets n b first, then w += alpha delta e).
   /// @param delta a finite TD error.
   void update(Scalar delta) {
     AEGSBFN_ASSERT(std::isfinite(double(delta)), "GullapalliActor::update: non-finite delta");
     AEGSBFN_ASSERT(ws_.generation() == network_.generation(), "GullapalliActor: stale workspace");
     auto w = network_.weightMatrix();
     const Scalar rate = Scalar(params_.alpha) * delta;
+    if (params_.traceDecay > 0.0) {
+      auto e = network_.eligibility();
+      const Scalar decay = Scalar(params_.traceDecay);
+      for (Index j = 0; j < w.cols(); ++j) {
+        e.col(j) = decay * e.col(j) + noise_(j) * ws_.basis();
+        w.col(j) += rate * e.col(j);
+      }
+      return;
+    }
     for (Index j = 0; j < w.cols(); ++j) w.col(j) += (rate * noise_(j)) * ws_.basis();
   }
 
