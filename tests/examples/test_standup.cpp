@@ -3,7 +3,8 @@
 // action clipping and target clamping, reward values, fall and success
 // detection on scripted motions (the plant test's stand-up script succeeds,
 // a backward and a forward fall and a sag onto the seat fail), standing
-// still, the run outputs and --resume.
+// still, the per-trial diagnostics (trialStats, trialClass) on those
+// motions, the run outputs (trials.csv too) and --resume.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -52,6 +53,13 @@ std::vector<std::string> rowsWithoutTime(const fs::path& file) {
     rows.push_back(kept);
   }
   return rows;
+}
+
+std::vector<std::string> lines(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> out;
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
 }
 
 /// The scripted stand-up of tests/simbody/test_plant_sagittal.cpp (the
@@ -154,19 +162,31 @@ TEST_CASE("StandUpTask: a scripted fast extension falls backwards (failure)", "[
   CHECK(task.outcome() == StandUpOutcome::Fell);
   CHECK(task.observation().trunkPitch < 0.0);
   CHECK_FALSE(task.success());
+  CHECK(task.trialClass() == StandUpClass::FellBackward);
+  CHECK(task.trialStats().minTrunkPitch <= task.observation().trunkPitch);
+  CHECK(task.trialStats().longestStanding < 200);
 }
 
 TEST_CASE("StandUpTask: the scripted stand-up, as clipped actions, succeeds", "[standup]") {
   StandUpTask& task = seatedTask();
   RandomStream rng(1);
   task.reset(rng);
+  CHECK(task.trialClass() == StandUpClass::Running);
+  const double seatedChest = task.observation().chestHeight;
   const Eigen::Vector3d seated = task.targets();
   Transition<StandUpTask::State> tr;
-  double largest = 0.0;
+  double largest = 0.0, highest = seatedChest, leanest = task.observation().trunkPitch;
+  std::int64_t firstOff = -1, offSteps = 0;
   while (!(tr.terminal || tr.truncated)) {
     const StandUpTask::Action u(scriptedStandUp(0.01 * double(task.steps() + 1), seated) - task.targets());
     largest = std::max(largest, u.cwiseAbs().maxCoeff());
     tr = task.step(u);
+    highest = std::max(highest, task.observation().chestHeight);
+    leanest = std::max(leanest, task.observation().trunkPitch);
+    if (!task.observation().onSeat) {
+      ++offSteps;
+      if (firstOff < 0) firstOff = task.steps();
+    }
   }
   const SagittalObservation& o = task.observation();
   INFO("ended after " << task.steps() << " steps (" << toString(task.outcome()) << "): chest "
@@ -179,6 +199,17 @@ TEST_CASE("StandUpTask: the scripted stand-up, as clipped actions, succeeds", "[
   CHECK(task.success());
   CHECK(task.standingSteps() >= 200);
   CHECK(std::abs(o.chestHeight - 0.35) <= 0.02);
+  // the diagnostics follow the observations step by step
+  const StandUpTrialStats& d = task.trialStats();
+  CHECK(task.trialClass() == StandUpClass::Stood);
+  CHECK(d.maxChestHeight == highest);
+  CHECK(d.maxChestHeight > seatedChest + 0.05);
+  CHECK(d.maxTrunkPitch == leanest);
+  CHECK(d.maxTrunkPitch > 0.3);  // the script leans forward first
+  CHECK(d.seatLeftStep == firstOff);
+  CHECK(d.seatLeftStep > 50);    // ... so it does not leave the seat at once
+  CHECK(d.offSeatSteps == offSteps);
+  CHECK(d.longestStanding == task.standingSteps());  // standing until the end
 }
 
 TEST_CASE("StandUpTask: the scripted stand-up followed by a deep bow falls forward (failure)", "[standup]") {
@@ -201,6 +232,10 @@ TEST_CASE("StandUpTask: the scripted stand-up followed by a deep bow falls forwa
   CHECK(task.steps() > 400);
   CHECK(task.observation().trunkPitch > 0.0);
   CHECK_FALSE(task.success());
+  CHECK(task.trialClass() == StandUpClass::FellForward);
+  CHECK(task.trialStats().seatLeftStep > 0);
+  CHECK(task.trialStats().longestStanding >= 100);  // stood about a second before the bow
+  CHECK(task.trialStats().maxTrunkPitch >= task.observation().trunkPitch);
 }
 
 // Started standing and holding the posture. Not the straight pose (targets
@@ -225,6 +260,10 @@ TEST_CASE("StandUpTask: standing still for the whole trial succeeds", "[standup]
   CHECK(standing.standingSteps() == 1000);
   CHECK(std::abs(tr.reward) < 0.02);
   CHECK(standing.success());
+  CHECK(standing.trialClass() == StandUpClass::Stood);
+  CHECK(standing.trialStats().seatLeftStep == 1);  // never on the seat
+  CHECK(standing.trialStats().offSeatSteps == 1000);
+  CHECK(standing.trialStats().longestStanding == 1000);
 }
 
 TEST_CASE("StandUpTask: a standing robot that sags back onto the seat does not succeed", "[standup]") {
@@ -243,6 +282,7 @@ TEST_CASE("StandUpTask: a standing robot that sags back onto the seat does not s
   CHECK(sagging.outcome() == StandUpOutcome::Fell);
   CHECK(sagging.observation().trunkPitch < 0.0);
   CHECK_FALSE(sagging.success());
+  CHECK(sagging.trialClass() == StandUpClass::FellBackward);
 }
 
 TEST_CASE("StandUpTask: sitting still for the whole trial times out without success", "[standup]") {
@@ -255,6 +295,12 @@ TEST_CASE("StandUpTask: sitting still for the whole trial times out without succ
   CHECK(tr.truncated);
   CHECK(seated.outcome() == StandUpOutcome::TimedOut);
   CHECK_FALSE(seated.success());
+  CHECK(seated.trialClass() == StandUpClass::Seated);
+  CHECK(seated.trialStats().seatLeftStep == -1);
+  CHECK(seated.trialStats().offSeatSteps == 0);
+  CHECK(seated.trialStats().longestStanding == 0);
+  CHECK(seated.trialStats().maxChestHeight < seated.observation().chestHeight + 0.005);
+  CHECK(seated.trialStats().maxTrunkPitch - seated.trialStats().minTrunkPitch < 0.02);
 }
 
 TEST_CASE("StandUpTask: bad parameters are listed in one message", "[standup]") {
@@ -291,11 +337,27 @@ TEST_CASE("aegsbfn-standup: a short run writes every output; --resume continues 
   CHECK(s["success_rate_last_100"].as<double>() >= 0.0);
   CHECK(s["first_success_trial"].IsNull());
   CHECK(rowsWithoutTime(a / "monitor.csv").size() == 4);
+  const std::vector<std::string> trials = lines(a / "trials.csv");
+  REQUIRE(trials.size() == 5);
+  CHECK(trials[0].rfind("trial,outcome,steps,max_chest_height,seat_left_s,", 0) == 0);
+  for (std::size_t k = 1; k < trials.size(); ++k) {
+    INFO(trials[k]);
+    CHECK(std::count(trials[k].begin(), trials[k].end(), ',') ==
+          std::count(trials[0].begin(), trials[0].end(), ','));
+    CHECK(trials[k].rfind(std::to_string(k) + ",", 0) == 0);
+    const std::string outcome = trials[k].substr(trials[k].find(',') + 1);
+    CHECK((outcome.rfind("fell_", 0) == 0 || outcome.rfind("seated,", 0) == 0 ||
+           outcome.rfind("up,", 0) == 0 || outcome.rfind("stood,", 0) == 0 ||
+           outcome.rfind("sim_failed,", 0) == 0));
+  }
 
-  REQUIRE(run("--trials 2 --seed 7 --eval 1 --checkpoint-every 2 --out " + b.string()) == 0);
+  // b runs 3 trials, then goes back to the checkpoint at 2: both logs are cut back
+  REQUIRE(run("--trials 3 --seed 7 --eval 1 --checkpoint-every 2 --out " + b.string()) == 0);
+  REQUIRE(lines(b / "trials.csv").size() == 4);
   REQUIRE(run("--trials 4 --eval 1 --config " + (b / "config.yaml").string() + " --resume " +
               (b / "checkpoints/checkpoint-0000000002.aegc").string() + " --out " + b.string()) == 0);
   CHECK(rowsWithoutTime(b / "monitor.csv") == rowsWithoutTime(a / "monitor.csv"));
+  CHECK(lines(b / "trials.csv") == trials);  // cut back to the checkpoint, then continued
   const YAML::Node sb = YAML::LoadFile((b / "summary.json").string());
   CHECK(sb["actor_units"].as<int>() == s["actor_units"].as<int>());
   CHECK(sb["steps"].as<long>() == s["steps"].as<long>());
