@@ -40,10 +40,13 @@ using aegsbfn::examples::StandUpOutcome;
 using aegsbfn::examples::StandUpTask;
 
 /// Header of trials.csv (one row per trial; times in s, angles in rad,
-/// heights in m; seat_left_s = -1: the seat was never left).
+/// heights in m; seat_left_s = -1: the seat was never left; mean_abs_action:
+/// mean |u_j| / u_max; actor_weight_max: the largest |w_ij| of the actor
+/// network after the trial, pre-squash units).
 constexpr const char* kTrialsHeader =
     "trial,outcome,steps,max_chest_height,seat_left_s,off_seat_s,longest_standing_s,"
-    "max_trunk_pitch,min_trunk_pitch,end_chest_height,end_trunk_pitch";
+    "max_trunk_pitch,min_trunk_pitch,end_chest_height,end_trunk_pitch,mean_abs_action,"
+    "actor_weight_max";
 
 /// Keeps the header and the first `rows` data rows of a trials.csv (resume);
 /// a missing file becomes a header alone.
@@ -218,29 +221,33 @@ struct StandUpSetup {
   }
 
   template <class Agent>
-  void afterTrial(Agent&, StandUpTask& t, const aegsbfn::TrialStats& s,
+  void afterTrial(Agent& a, StandUpTask& t, const aegsbfn::TrialStats& s,
                   const std::optional<std::filesystem::path>& out) {
     const std::uint64_t trial = s.trial + 1;
     const bool first = s.success.value_or(false) && !firstSuccess;
     if (first) firstSuccess = trial;
     if (!out) return;
-    if (trialsCsv) writeTrialRow(trial, t);
+    if (trialsCsv) {
+      const auto w = a.actorNetwork().weightMatrix();
+      writeTrialRow(trial, t, w.size() > 0 ? double(w.cwiseAbs().maxCoeff()) : 0.0);
+    }
     const bool every = trajectoryEvery > 0 && trial % std::uint64_t(trajectoryEvery) == 0;
     const bool last = std::int64_t(trial) == run.trials;
     if (first || every || last || trial == 1) t.recording()->writeCsv((*out / trajectoryName(trial)).string());
   }
 
-  void writeTrialRow(std::uint64_t trial, const StandUpTask& t) {
+  void writeTrialRow(std::uint64_t trial, const StandUpTask& t, double weightMax) {
     const aegsbfn::examples::StandUpTrialStats& d = t.trialStats();
     const double dt = task.dt;
     auto seconds = [dt](std::int64_t steps) { return double(steps) * dt; };
     char buf[512];
-    std::snprintf(buf, sizeof buf, "%llu,%s,%lld,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
+    std::snprintf(buf, sizeof buf, "%llu,%s,%lld,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4g,%.6g\n",
                   static_cast<unsigned long long>(trial), toString(t.trialClass()),
                   static_cast<long long>(t.steps()), d.maxChestHeight,
                   d.seatLeftStep < 0 ? -1.0 : seconds(d.seatLeftStep), seconds(d.offSeatSteps),
                   seconds(d.longestStanding), d.maxTrunkPitch, d.minTrunkPitch,
-                  t.observation().chestHeight, t.observation().trunkPitch);
+                  t.observation().chestHeight, t.observation().trunkPitch, d.meanAbsAction,
+                  weightMax);
     *trialsCsv << buf << std::flush;
     if (!*trialsCsv) throw std::runtime_error("cannot write trials.csv");
   }

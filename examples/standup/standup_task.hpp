@@ -111,6 +111,9 @@ struct StandUpTrialStats {
   std::int64_t longestStanding = 0; ///< longest run of steps on the feet alone
   double maxTrunkPitch = 0.0;       ///< rad, forward > 0
   double minTrunkPitch = 0.0;       ///< rad
+  /// Mean of |u_j| / uMax over the trial's steps and the 3 joints, after
+  /// the clip (0: no motion, 1: every command at the bound).
+  double meanAbsAction = 0.0;
 };
 
 /// Parameters of StandUpTask (config keys task.*; docs/standup.md).
@@ -217,12 +220,14 @@ class StandUpTask {
     for (Index j = 0; j < 3; ++j) {
       u[j] = std::clamp(action[j], -params_.uMax, params_.uMax);
       if (u[j] != action[j]) ++actionClips_;
+      absActionSum_ += std::abs(u[j]) / params_.uMax;
       const double t = targets_[j] + u[j];
       targets_[j] = std::clamp(t, lower_[j], upper_[j]);
       if (targets_[j] != t) ++targetClamps_;
     }
     const HardwareStatus st = plant_->step(targets_);
     ++steps_;
+    stats_.meanAbsAction = absActionSum_ / (3.0 * double(steps_));
     Transition<State> tr;
     if (!st) {
       outcome_ = StandUpOutcome::SimFailed;
@@ -345,6 +350,7 @@ class StandUpTask {
     outcome_ = StandUpOutcome::Running;
     failure_.clear();
     stats_ = StandUpTrialStats{};
+    absActionSum_ = 0.0;
     stats_.maxChestHeight = obs_.chestHeight;
     stats_.maxTrunkPitch = stats_.minTrunkPitch = obs_.trunkPitch;
   }
@@ -376,6 +382,7 @@ class StandUpTask {
   StandUpOutcome outcome_ = StandUpOutcome::Running;
   std::string failure_;
   StandUpTrialStats stats_;
+  double absActionSum_ = 0.0;
   std::uint64_t actionClips_ = 0, targetClamps_ = 0;
 };
 

@@ -152,8 +152,11 @@ TEST_CASE("StandUpTask: a scripted fast extension falls backwards (failure)", "[
   RandomStream rng(1);
   task.reset(rng);
   Transition<StandUpTask::State> tr;
+  double absSum = 0.0;
   for (int k = 0; k < 1000; ++k) {
-    tr = task.step(StandUpTask::Action(-task.targets()));  // clipped: straight at u_max
+    const StandUpTask::Action u(-task.targets());  // clipped: straight at u_max
+    for (int j = 0; j < 3; ++j) absSum += std::min(std::abs(u[j]), std::numbers::pi / 36) / (std::numbers::pi / 36);
+    tr = task.step(u);
     if (tr.terminal || tr.truncated) break;
   }
   INFO("ended after " << task.steps() << " steps, pitch " << task.observation().trunkPitch);
@@ -165,6 +168,7 @@ TEST_CASE("StandUpTask: a scripted fast extension falls backwards (failure)", "[
   CHECK(task.trialClass() == StandUpClass::FellBackward);
   CHECK(task.trialStats().minTrunkPitch <= task.observation().trunkPitch);
   CHECK(task.trialStats().longestStanding < 200);
+  CHECK(task.trialStats().meanAbsAction == Approx(absSum / (3.0 * double(task.steps()))));
 }
 
 TEST_CASE("StandUpTask: the scripted stand-up, as clipped actions, succeeds", "[standup]") {
@@ -210,6 +214,8 @@ TEST_CASE("StandUpTask: the scripted stand-up, as clipped actions, succeeds", "[
   CHECK(d.seatLeftStep > 50);    // ... so it does not leave the seat at once
   CHECK(d.offSeatSteps == offSteps);
   CHECK(d.longestStanding == task.standingSteps());  // standing until the end
+  CHECK(d.meanAbsAction > 0.0);
+  CHECK(d.meanAbsAction < largest / (std::numbers::pi / 36));  // no step is at the bound
 }
 
 TEST_CASE("StandUpTask: the scripted stand-up followed by a deep bow falls forward (failure)", "[standup]") {
@@ -301,6 +307,7 @@ TEST_CASE("StandUpTask: sitting still for the whole trial times out without succ
   CHECK(seated.trialStats().longestStanding == 0);
   CHECK(seated.trialStats().maxChestHeight < seated.observation().chestHeight + 0.005);
   CHECK(seated.trialStats().maxTrunkPitch - seated.trialStats().minTrunkPitch < 0.02);
+  CHECK(seated.trialStats().meanAbsAction == 0.0);
 }
 
 TEST_CASE("StandUpTask: bad parameters are listed in one message", "[standup]") {
