@@ -1,72 +1,7 @@
 // aegsbfn-pendulum: AE-GSBFN actor-critic on Gymnasium's Pendulum-v1.
-//
-// Defaults (docs/classic.md explains each): observation (cos, sin, thetadot);
-// u_max = 2 N m (the task's torque bound); gamma 0.95 per 0.05 s step, alpha 1, beta 0.5, xi_max 9.5;
-// white Gaussian noise; shape matrices diag(2, 2, 0.5) for both networks.
-#include "classic/pendulum.hpp"
-
-#include "aegsbfn/learning/white_gaussian_noise.hpp"
-#include "common/learning_program.hpp"
-
-namespace {
-
-using aegsbfn::examples::AgentConfig;
-using aegsbfn::examples::ParameterTable;
-using aegsbfn::examples::Pendulum;
-using aegsbfn::examples::RunConfig;
-
-struct PendulumSetup {
-  using TaskType = Pendulum;
-  using Noise = aegsbfn::WhiteGaussianNoise;
-  static constexpr int StateDim = 3;
-  static constexpr int ActionDim = 1;
-  static constexpr const char* program = "aegsbfn-pendulum";
-  static constexpr const char* summary =
-      "AE-GSBFN actor-critic on Gymnasium Pendulum-v1 (swing up and hold; greedy mean return "
-      ">= -200 is the target).";
-
-  Pendulum::Params task;
-  Noise::Params noise{.sigma = 1.0};
-  AgentConfig agent = [] {
-    AgentConfig c;
-    c.gamma = 0.95;
-    c.alpha = 1.0;
-    c.beta = 0.5;
-    c.lambda = 0.6;
-    c.dt = 0.05;
-    c.uMax = {2.0};
-    c.actorShape = {2.0, 2.0, 0.5};
-    c.criticShape = {2.0, 2.0, 0.5};
-    c.deltaMax = 0.5;
-    c.aMin = 0.4;
-    c.tAdd = 1.0;
-    c.eta = 0.9;
-    c.xiMax = 9.5;  // see docs/classic.md: 5 eliminates the units that hold the pendulum up
-    c.tErase = 3.0;
-    c.gridLower = {-1.0, -1.0, -8.0};
-    c.gridUpper = {1.0, 1.0, 8.0};
-    c.gridCounts = {7.0, 7.0, 9.0};
-    return c;
-  }();
-  RunConfig run = [] {
-    RunConfig r;
-    r.trials = 200;
-    r.evalEpisodes = 100;
-    return r;
-  }();
-
-  void declare(ParameterTable& t) {
-    t.add("task.max_steps", &task.maxSteps, "steps per episode (Pendulum-v1: 200)");
-    t.add("task.initial_angle", &task.initialAngle, "theta(0) ~ U[-this, this], rad (pi)");
-    t.add("task.initial_speed", &task.initialSpeed, "thetadot(0) ~ U[-this, this], rad/s (1)");
-    t.add("noise.sigma", &noise.sigma, "white Gaussian exploration noise, pre-squash units");
-  }
-  [[nodiscard]] Pendulum makeTask() const { return Pendulum(task); }
-  [[nodiscard]] Noise makeNoise(double /*dt*/) const { return Noise(noise); }
-};
-
-}  // namespace
+// Defaults and config keys: classic/pendulum_setup.hpp; docs/classic.md.
+#include "classic/pendulum_setup.hpp"
 
 int main(int argc, char** argv) {
-  return aegsbfn::examples::runLearningProgram<PendulumSetup>(argc, argv);
+  return aegsbfn::examples::runLearningProgram<aegsbfn::examples::PendulumSetup>(argc, argv);
 }

@@ -1,0 +1,85 @@
+// examples/classic/pendulum_setup.hpp - the defaults and config keys of
+// aegsbfn-pendulum (Gymnasium Pendulum-v1), as a learning-program Setup
+// (common/learning_program.hpp). The tests build their agents from it, so
+// they learn with exactly the program's defaults.
+//
+// Defaults (docs/classic.md explains each and how they were tuned):
+// observation (cos, sin, thetadot); u_max = 2 N m (the task's torque bound);
+// gamma 0.95 per 0.05 s step, alpha 0.05, beta 0.5, lambda 0.6, actor trace
+// actor_lambda 0.6; white Gaussian noise, sigma 1.5; actor shape
+// diag(2, 2, 0.5), critic shape diag(3, 3, 0.75); AE xi_max 9.5; 300 trials
+// (60 000 steps).
+//
+// Thread safety: plain data.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+
+#include "aegsbfn/learning/white_gaussian_noise.hpp"
+#include "classic/actor_trace_option.hpp"
+#include "classic/pendulum.hpp"
+#include "common/learning_program.hpp"
+#include "common/parameter_table.hpp"
+
+namespace aegsbfn::examples {
+
+struct PendulumSetup {
+  using TaskType = Pendulum;
+  using Noise = WhiteGaussianNoise;
+  static constexpr int StateDim = 3;
+  static constexpr int ActionDim = 1;
+  static constexpr const char* program = "aegsbfn-pendulum";
+  static constexpr const char* summary =
+      "AE-GSBFN actor-critic on Gymnasium Pendulum-v1 (swing up and hold; greedy mean return "
+      ">= -200 is the target).";
+
+  Pendulum::Params task;
+  Noise::Params noise{.sigma = 1.5};
+  ActorTraceOption actorTrace{.lambda = 0.6};
+  AgentConfig agent = [] {
+    AgentConfig c;
+    c.gamma = 0.95;
+    c.alpha = 0.05;
+    c.beta = 0.5;
+    c.lambda = 0.6;
+    c.dt = 0.05;
+    c.uMax = {2.0};
+    c.actorShape = {2.0, 2.0, 0.5};
+    c.criticShape = {3.0, 3.0, 0.75};
+    c.deltaMax = 0.5;
+    c.aMin = 0.4;
+    c.tAdd = 1.0;
+    c.eta = 0.9;
+    c.xiMax = 9.5;  // see docs/classic.md: 5 eliminates the units that hold the pendulum up
+    c.tErase = 3.0;
+    c.gridLower = {-1.0, -1.0, -8.0};
+    c.gridUpper = {1.0, 1.0, 8.0};
+    c.gridCounts = {7.0, 7.0, 9.0};
+    return c;
+  }();
+  RunConfig run = [] {
+    RunConfig r;
+    r.trials = 300;
+    r.evalEpisodes = 100;
+    return r;
+  }();
+
+  void declare(ParameterTable& t) {
+    actorTrace.declare(t);
+    t.add("task.max_steps", &task.maxSteps, "steps per episode (Pendulum-v1: 200)");
+    t.add("task.initial_angle", &task.initialAngle, "theta(0) ~ U[-this, this], rad (pi)");
+    t.add("task.initial_speed", &task.initialSpeed, "thetadot(0) ~ U[-this, this], rad/s (1)");
+    t.add("noise.sigma", &noise.sigma, "white Gaussian exploration noise, pre-squash units");
+  }
+  [[nodiscard]] Pendulum makeTask() const { return Pendulum(task); }
+  [[nodiscard]] Noise makeNoise(double /*dt*/) const { return Noise(noise); }
+  template <class Agent>
+  std::optional<int> beforeTraining(Agent& agent, Pendulum& /*task*/,
+                                    const std::optional<std::filesystem::path>& /*out*/) {
+    actorTrace.apply(agent);
+    return std::nullopt;
+  }
+};
+
+}  // namespace aegsbfn::examples
