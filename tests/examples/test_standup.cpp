@@ -218,6 +218,74 @@ TEST_CASE("StandUpTask: the scripted stand-up, as clipped actions, succeeds", "[
   CHECK(d.meanAbsAction < largest / (std::numbers::pi / 36));  // no step is at the bound
 }
 
+namespace {
+
+/// From a seated start whose targets are `lean`, holds them for `holdSeconds`,
+/// then extends knee and ankle to 0 over `extendSeconds` while the hip keeps
+/// the trunk's lean at -(sum of lean) (1 - s^2) (the second part of
+/// scriptedStandUp). Runs the whole trial.
+void extendFrom(StandUpTask& task, const Eigen::Vector3d& lean, double holdSeconds,
+                double extendSeconds) {
+  Transition<StandUpTask::State> tr;
+  while (!(tr.terminal || tr.truncated)) {
+    const double t = 0.01 * double(task.steps() + 1);
+    const double s = std::clamp((t - holdSeconds) / extendSeconds, 0.0, 1.0);
+    const double pitch = -lean.sum() * (1.0 - s * s);
+    const double knee = (1.0 - s) * lean[1], ankle = (1.0 - s) * lean[2];
+    const Eigen::Vector3d target(std::max(-pitch - knee - ankle, -2.0), knee, ankle);
+    tr = task.step(StandUpTask::Action(target - task.targets()));
+  }
+}
+
+}  // namespace
+
+// The leaned seated start of the stand-up variants in docs/reproducing.md
+// (task.start_angles [-2.0, 1.9198622, -0.44]: the scripted stand-up's
+// first second already done): it sits still, and the script's extension
+// from there stands up.
+TEST_CASE("StandUpTask: the leaned seated start sits still, and extending from it stands", "[standup]") {
+  StandUpParams p;
+  p.startAngles = {-2.0, 110.0 * std::numbers::pi / 180.0, -0.44};
+  StandUpTask task(p);
+  RandomStream rng(1);
+  task.reset(rng);
+  CHECK(task.observation().onSeat);
+  CHECK(task.observation().trunkPitch > 0.4);  // leaned forward
+  Transition<StandUpTask::State> tr;
+  while (!(tr.terminal || tr.truncated)) tr = task.step(StandUpTask::Action::Zero());
+  CHECK(task.trialClass() == StandUpClass::Seated);
+  CHECK(task.trialStats().seatLeftStep == -1);
+
+  task.reset(rng);
+  const Eigen::Vector3d lean = task.targets();  // a copy: the targets move
+  extendFrom(task, lean, 0.5, 2.0);
+  INFO("outcome " << toString(task.trialClass()) << ", chest " << task.observation().chestHeight);
+  CHECK(task.success());
+}
+
+// The crouch the learner tends to settle in (hip at its flexion limit, knee
+// at its limit, ankle dorsiflexed near its limit: the feet drawn far back)
+// is a dead end for the same extension: the centre of mass is too far
+// forward, and it falls forward off the seat.
+TEST_CASE("StandUpTask: extending from a deep crouch with the feet far back falls forward", "[standup]") {
+  StandUpTask& task = seatedTask();
+  RandomStream rng(1);
+  for (double extend : {1.0, 2.0, 3.0}) {
+    task.reset(rng);
+    const Eigen::Vector3d seated = task.targets(), crouch(-2.0, 2.09, -1.03);
+    Transition<StandUpTask::State> tr;
+    while (!(tr.terminal || tr.truncated) && task.steps() < 200) {  // 1 s into the crouch, 1 s hold
+      const double a = std::min(0.01 * double(task.steps() + 1), 1.0);
+      tr = task.step(StandUpTask::Action((1.0 - a) * seated + a * crouch - task.targets()));
+    }
+    REQUIRE(task.outcome() == StandUpOutcome::Running);
+    REQUIRE(task.observation().onSeat);  // the crouch itself is seated
+    extendFrom(task, crouch, 2.0, extend);
+    INFO("extension over " << extend << " s: " << toString(task.trialClass()));
+    CHECK(task.trialClass() == StandUpClass::FellForward);
+  }
+}
+
 TEST_CASE("StandUpTask: the scripted stand-up followed by a deep bow falls forward (failure)", "[standup]") {
   StandUpTask& task = seatedTask();
   RandomStream rng(1);
