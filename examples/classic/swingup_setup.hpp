@@ -1,0 +1,91 @@
+// examples/classic/swingup_setup.hpp - the defaults and config keys of
+// aegsbfn-swingup (Doya's 2000 pendulum swing-up), as a learning-program
+// Setup (common/learning_program.hpp). The tests build their agents from it.
+//
+// Defaults (docs/classic.md explains each and how they were tuned):
+// observation (theta, thetadot); dt = 0.02 s; u_max = 5 N m; gamma = 0.98 =
+// exp(-dt / 1 s) (Doya's 1 s discount time constant); alpha 0.5, beta 0.5,
+// lambda 0.6; value-scaled Gaussian noise (Doya's rule) with sigma0 = 1,
+// V0 = -25, V1 = 25; shape matrices diag(2, 1); AE xi_max 9.5 (the paper's
+// other AE values); 200 trials.
+//
+// Thread safety: plain data.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "aegsbfn/learning/value_scaled_noise.hpp"
+#include "classic/actor_trace_option.hpp"
+#include "classic/swing_up.hpp"
+#include "common/learning_program.hpp"
+#include "common/parameter_table.hpp"
+
+namespace aegsbfn::examples {
+
+struct SwingUpSetup {
+  using TaskType = SwingUp;
+  using Noise = ValueScaledNoise;
+  static constexpr int StateDim = 2;
+  static constexpr int ActionDim = 1;
+  static constexpr const char* program = "aegsbfn-swingup";
+  static constexpr const char* summary =
+      "AE-GSBFN actor-critic on Doya's pendulum swing-up (success: upright for more than 10 s "
+      "of a 20 s trial).";
+
+  SwingUp::Params task;
+  Noise::Params noise{.sigma0 = 1.0, .v0 = -25.0, .v1 = 25.0};
+  ActorTraceOption actorTrace{.lambda = 0.0};
+  AgentConfig agent = [] {
+    AgentConfig c;
+    c.gamma = 0.98;
+    c.alpha = 0.5;
+    c.beta = 0.5;
+    c.lambda = 0.6;
+    c.dt = 0.02;
+    c.uMax = {5.0};
+    c.actorShape = {2.0, 1.0};
+    c.criticShape = {2.0, 1.0};
+    c.xiMax = 9.5;  // see docs/classic.md: 5 eliminates the units that hold the pendulum up
+    c.gridLower = {-3.14159265358979, -8.0};
+    c.gridUpper = {3.14159265358979, 8.0};
+    c.gridCounts = {15.0, 15.0};
+    return c;
+  }();
+  RunConfig run = [] {
+    RunConfig r;
+    r.trials = 200;
+    r.evalEpisodes = 20;
+    return r;
+  }();
+
+  void declare(ParameterTable& t) {
+    actorTrace.declare(t);
+    t.add("task.dt", &task.dt, "control period, s (must equal agent.dt)");
+    t.add("task.trial_seconds", &task.trialSeconds, "trial length, s");
+    t.add("task.start_hanging_down", &task.startHangingDown,
+          "start at theta = pi (+- start_noise) instead of Doya's theta ~ U[-pi, pi]");
+    t.add("task.start_noise", &task.startNoise, "rad, with start_hanging_down");
+    t.add("task.over_rotation_reward", &task.overRotationReward, "reward of an over-rotation failure");
+    t.add("noise.sigma0", &noise.sigma0, "value-scaled noise: largest sigma, pre-squash units");
+    t.add("noise.v0", &noise.v0, "value-scaled noise: sigma0 at or below this value");
+    t.add("noise.v1", &noise.v1, "value-scaled noise: no noise at or above this value");
+  }
+  [[nodiscard]] SwingUp makeTask() const {
+    if (task.dt != agent.dt)
+      throw std::invalid_argument("task.dt = " + std::to_string(task.dt) +
+                                  " differs from agent.dt = " + std::to_string(agent.dt));
+    return SwingUp(task);
+  }
+  [[nodiscard]] Noise makeNoise(double /*dt*/) const { return Noise(noise); }
+  template <class Agent>
+  std::optional<int> beforeTraining(Agent& agent, SwingUp& /*task*/,
+                                    const std::optional<std::filesystem::path>& /*out*/) {
+    actorTrace.apply(agent);
+    return std::nullopt;
+  }
+};
+
+}  // namespace aegsbfn::examples
