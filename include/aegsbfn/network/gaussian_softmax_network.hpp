@@ -37,6 +37,7 @@
 #include "aegsbfn/core/dimension.hpp"
 #include "aegsbfn/core/error.hpp"
 #include "aegsbfn/core/types.hpp"
+#include "aegsbfn/network/detail/shifted_exp.hpp"
 #include "aegsbfn/network/shape_matrix.hpp"
 
 namespace aegsbfn {
@@ -261,20 +262,23 @@ class GaussianSoftmaxNetwork {
       return;
     }
     shape_.apply(s.template cast<Scalar>(), ws.scaledState_);
-    squaredDistances(ws.scaledState_, ws.logActivation_);
-    auto logA = ws.logActivation_.head(units_);
-    logA *= Scalar(-0.5);
-    const Scalar shift = logA.maxCoeff();
-    Index nearest = 0;
-    while (nearest + 1 < units_ && logA(nearest) != shift) ++nearest;  // first maximum
-    auto basis = ws.basis_.head(units_);
-    basis.array() = (logA.array() - shift).exp();
-    const Scalar sum = basis.sum();  // >= 1: the nearest unit contributes exp(0)
-    ws.activation_.head(units_) = basis * std::exp(shift);
-    basis *= Scalar(1) / sum;
+    const auto [shift, nearest] = logActivations(ws.scaledState_, ws.logActivation_);
+    const Scalar* logA = ws.logActivation_.data();
+    // e_i = exp(log a_i - shift) <= 1, the nearest unit's exactly 1, so the
+    // sum is >= 1; a_i = e_i exp(shift) and b_i = e_i / sum.
+    auto e = ws.basis_.head(units_);
+    Scalar sum;
+    if (std::isfinite(shift)) {
+      sum = detail::shiftedExpSum(logA, shift, e.data(), units_);
+    } else {  // M s overflowed: no meaningful shift; NaN propagates as in eq. 9
+      e.array() = (ws.logActivation_.head(units_).array() - shift).exp();
+      sum = e.sum();
+    }
+    ws.activation_.head(units_) = e * detail::expNonPositive(shift);
+    e *= Scalar(1) / sum;
     ws.maxLogActivation_ = shift;
     ws.nearest_ = nearest;
-    ws.output_.noalias() = weights_.topRows(units_).transpose() * basis;
+    ws.output_.noalias() = weights_.topRows(units_).transpose() * e;
   }
 
   /// Recomputes ws.output() = W^T b after the weights changed (the basis in
@@ -321,14 +325,23 @@ class GaussianSoftmaxNetwork {
     }
   }
 
-  /// out(i) = || M s - M c_i ||^2 for i < units_, summed over the state
-  /// dimensions in order (the same rounding as a naive loop). Units are taken
-  /// in blocks of one cache line whose partial sums stay in registers while
-  /// the dimensions are swept; the remaining units one by one.
-  void squaredDistances(const StateVector& scaledState, UnitVector& out) const {
+  struct LargestLogActivation {
+    Scalar value;  ///< max_i log a_i
+    Index unit;    ///< the first i where it is reached
+  };
+
+  /// out(i) = log a_i = -1/2 || M s - M c_i ||^2 for i < units_ (> 0), the
+  /// squared norm summed over the state dimensions in order (the same
+  /// rounding as a naive loop; the factor -1/2 is exact); returns the largest
+  /// and where it first occurs. Units are taken in blocks of one cache line
+  /// whose partial sums stay in registers while the dimensions are swept; the
+  /// remaining units one by one.
+  LargestLogActivation logActivations(const StateVector& scaledState, UnitVector& out) const {
     constexpr Index kBlock = 64 / Index(sizeof(Scalar));
     using BlockArray = Eigen::Array<Scalar, kBlock, 1>;
     const Index n = stateDim();
+    Scalar best = -std::numeric_limits<Scalar>::infinity();
+    Index bestBlock = 0;  // the first block that holds `best`
     Index i = 0;
     for (; i + kBlock <= units_; i += kBlock) {
       BlockArray acc =
@@ -336,16 +349,28 @@ class GaussianSoftmaxNetwork {
       for (Index k = 1; k < n; ++k)
         acc += (scaledCentres_.col(k).template segment<kBlock>(i).array() - scaledState(k))
                    .square();
+      acc *= Scalar(-0.5);
       out.template segment<kBlock>(i) = acc.matrix();
+      const Scalar blockBest = acc.maxCoeff();
+      bestBlock = blockBest > best ? i : bestBlock;
+      best = blockBest > best ? blockBest : best;
     }
+    Index nearest = bestBlock;
+    if (i > 0)
+      while (nearest + 1 < bestBlock + kBlock && out(nearest) != best) ++nearest;
     for (; i < units_; ++i) {
       Scalar acc = Scalar(0);
       for (Index k = 0; k < n; ++k) {
         const Scalar d = scaledCentres_(i, k) - scaledState(k);
         acc += d * d;
       }
-      out(i) = acc;
+      out(i) = Scalar(-0.5) * acc;
+      if (out(i) > best) {
+        best = out(i);
+        nearest = i;
+      }
     }
+    return {best, nearest};
   }
 
   void reallocate(Index newCapacity) {
