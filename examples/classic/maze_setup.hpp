@@ -1,0 +1,89 @@
+// examples/classic/maze_setup.hpp - the defaults and config keys of
+// aegsbfn-maze (the dead-end maze of maze.hpp), as a learning-program Setup
+// (common/learning_program.hpp). The tests build their agents from it.
+//
+// Defaults (docs/classic.md explains each and how they were chosen):
+// observation (x, y) in m; dt = 0.1 s; u_max = 1 m/s per component; gamma
+// 0.95, alpha 0.5, beta 0.3, lambda 0.6; white Gaussian noise sigma 1; shape
+// matrices diag(1, 1) (units 1 m wide); allocation delta_max 0.1 (the
+// paper's 0.5 lets the networks grow to a few units only); the paper's other
+// AE values (a_min 0.4, T_add 1 s, eta 0.9, xi_max 5, T_erase 3 s); 200
+// trials. Config files for the paper's values and for the lingering variant
+// are in examples/classic/configs/.
+//
+// Thread safety: plain data.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "aegsbfn/learning/white_gaussian_noise.hpp"
+#include "classic/actor_trace_option.hpp"
+#include "classic/maze.hpp"
+#include "common/learning_program.hpp"
+#include "common/parameter_table.hpp"
+
+namespace aegsbfn::examples {
+
+struct MazeSetup {
+  using TaskType = Maze;
+  using Noise = WhiteGaussianNoise;
+  static constexpr int StateDim = 2;
+  static constexpr int ActionDim = 2;
+  static constexpr const char* program = "aegsbfn-maze";
+  static constexpr const char* summary =
+      "AE-GSBFN vs A-GSBFN actor-critic in a 2-D maze with a dead end (success: the goal is "
+      "reached).";
+
+  Maze::Params task;
+  Noise::Params noise{.sigma = 1.0};
+  ActorTraceOption actorTrace{.lambda = 0.0};
+  AgentConfig agent = [] {
+    AgentConfig c;
+    c.gamma = 0.95;
+    c.alpha = 0.5;
+    c.beta = 0.3;
+    c.lambda = 0.6;
+    c.dt = 0.1;
+    c.uMax = {1.0};
+    c.actorShape = {1.0, 1.0};
+    c.criticShape = {1.0, 1.0};
+    c.deltaMax = 0.1;  // see docs/classic.md: with 0.5 the networks hardly grow (1-10 units)
+    c.gridLower = {0.5, 0.5};
+    c.gridUpper = {9.5, 9.5};
+    c.gridCounts = {10.0, 10.0};
+    return c;
+  }();
+  RunConfig run = [] {
+    RunConfig r;
+    r.trials = 200;
+    r.evalEpisodes = 10;
+    return r;
+  }();
+
+  void declare(ParameterTable& t) {
+    actorTrace.declare(t);
+    t.add("task.max_steps", &task.maxSteps, "steps per trial");
+    t.add("task.goal_reward", &task.goalReward, "reward of the step that enters the goal");
+    t.add("task.distance_scale", &task.distanceScale, "per-step reward is -this * distance to goal (1/m)");
+    t.add("task.dt", &task.dt, "s per step (must equal agent.dt)");
+    t.add("noise.sigma", &noise.sigma, "white Gaussian exploration noise, pre-squash units");
+  }
+  [[nodiscard]] Maze makeTask() const {
+    if (task.dt != agent.dt)
+      throw std::invalid_argument("task.dt = " + std::to_string(task.dt) +
+                                  " differs from agent.dt = " + std::to_string(agent.dt));
+    return Maze(task);
+  }
+  [[nodiscard]] Noise makeNoise(double /*dt*/) const { return Noise(noise); }
+  template <class Agent>
+  std::optional<int> beforeTraining(Agent& agent, Maze& /*task*/,
+                                    const std::optional<std::filesystem::path>& /*out*/) {
+    actorTrace.apply(agent);
+    return std::nullopt;
+  }
+};
+
+}  // namespace aegsbfn::examples
