@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -13,8 +14,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include "aegsbfn/learning/train.hpp"
-#include "aegsbfn/learning/white_gaussian_noise.hpp"
-#include "classic/pendulum.hpp"
+#include "classic/maze_setup.hpp"
+#include "classic/mountaincar_setup.hpp"
+#include "classic/pendulum_setup.hpp"
+#include "classic/swingup_setup.hpp"
 #include "common/learning_program.hpp"
 #include "common/parameter_table.hpp"
 #include "test_types.hpp"
@@ -67,44 +70,109 @@ fs::path freshDir(const std::string& name) {
   return rows;
 }
 
-struct PendulumTestSetup {
-  using TaskType = Pendulum;
-  using Noise = WhiteGaussianNoise;
-  static constexpr int StateDim = 3;
-  static constexpr int ActionDim = 1;
-  Pendulum::Params task;
-  [[nodiscard]] Noise makeNoise(double) const { return Noise(Noise::Params{.sigma = 1.0}); }
+// What one run of a program's defaults gives: the run of runLearningProgram
+// (same task, agent, seeds and hook), without the outputs.
+struct Outcome {
+  EvalResult eval;
+  std::int64_t successes = 0;
+  std::optional<std::uint64_t> firstSuccess;  // 1-based
 };
 
-AgentConfig pendulumConfig() {
-  AgentConfig c;
-  c.gamma = 0.95;
-  c.alpha = 1.0;
-  c.beta = 0.5;
-  c.dt = 0.05;
-  c.uMax = {2.0};
-  c.actorShape = {2.0, 2.0, 0.5};
-  c.criticShape = {2.0, 2.0, 0.5};
-  return c;
+template <class Setup, class Growth = AeGsbfnGrowth>
+Outcome learnWithDefaults(std::uint64_t seed) {
+  Setup setup;
+  auto task = setup.makeTask();
+  auto agent = makeAgent<Setup, Growth, Growth>(setup, setup.agent, seed);
+  REQUIRE_FALSE(setup.beforeTraining(agent, task, std::nullopt).has_value());
+  TrainOptions options;
+  options.trials = setup.run.trials;
+  options.seed = seed;
+  Outcome out;
+  train(agent, task, options, [&](const TrialStats& s) {
+    if (!s.success.value_or(false)) return;
+    ++out.successes;
+    if (!out.firstSuccess) out.firstSuccess = s.trial + 1;
+  });
+  out.eval = evaluateGreedy(agent, task, setup.run.evalEpisodes, seed);
+  return out;
 }
 
 }  // namespace
 
-TEST_CASE("Pendulum: 60 trials of A-GSBFN beat an untrained agent by far", "[programs][learning]") {
-  const std::uint64_t seed = test::testSeed(1);
-  PendulumTestSetup setup;
-  Pendulum task;
-  auto untrained = makeAgent<PendulumTestSetup, AGsbfnGrowth, AGsbfnGrowth>(setup, pendulumConfig(), seed);
-  const EvalResult before = evaluateGreedy(untrained, task, 20, seed);
-  auto agent = makeAgent<PendulumTestSetup, AGsbfnGrowth, AGsbfnGrowth>(setup, pendulumConfig(), seed);
-  TrainOptions options;
-  options.trials = 60;
-  options.seed = seed;
-  train(agent, task, options);
-  const EvalResult after = evaluateGreedy(agent, task, 20, seed);
-  INFO("greedy mean return before " << before.meanReturn << ", after " << after.meanReturn);
-  CHECK(before.meanReturn < -900.0);
-  CHECK(after.meanReturn > -400.0);
+// The learning tests run each program's built-in defaults on five or ten
+// consecutive seeds and ask for the target on most of them, not on one: a
+// single run is chaotic (one rounding difference in the library changes a
+// seed's outcome), a rate over seeds is what the defaults were tuned for.
+// docs/classic.md gives the rates measured on other seeds.
+
+TEST_CASE("Pendulum (defaults): the -200 target on most seeds, far above an untrained agent",
+          "[programs][learning]") {
+  const std::uint64_t first = test::testSeed(1);
+  {
+    PendulumSetup setup;
+    Pendulum task;
+    auto untrained =
+        makeAgent<PendulumSetup, AeGsbfnGrowth, AeGsbfnGrowth>(setup, setup.agent, first);
+    CHECK(evaluateGreedy(untrained, task, 20, first).meanReturn < -900.0);
+  }
+  int met = 0;
+  double sum = 0.0;
+  for (std::uint64_t seed = first; seed < first + 5; ++seed) {
+    const Outcome o = learnWithDefaults<PendulumSetup>(seed);
+    INFO("seed " << seed << ": greedy mean return " << o.eval.meanReturn);
+    CHECK(o.eval.episodes == 100);
+    CHECK(o.firstSuccess.has_value());
+    met += o.eval.meanReturn >= -200.0 ? 1 : 0;
+    sum += o.eval.meanReturn;
+  }
+  INFO(met << " of 5 seeds at >= -200, mean " << sum / 5.0);
+  CHECK(met >= 3);
+  CHECK(sum / 5.0 > -300.0);
+}
+
+TEST_CASE("MountainCar (defaults): >= 90 on most seeds, AE-GSBFN on more than A-GSBFN",
+          "[programs][learning]") {
+  const std::uint64_t first = test::testSeed(1);
+  int ae = 0, a = 0;
+  for (std::uint64_t seed = first; seed < first + 10; ++seed) {
+    const Outcome withElimination = learnWithDefaults<MountainCarSetup, AeGsbfnGrowth>(seed);
+    const Outcome allocationOnly = learnWithDefaults<MountainCarSetup, AGsbfnGrowth>(seed);
+    INFO("seed " << seed << ": AE " << withElimination.eval.meanReturn << ", A "
+                 << allocationOnly.eval.meanReturn);
+    CHECK(withElimination.firstSuccess.has_value());  // the low-pass noise finds the goal
+    ae += withElimination.eval.meanReturn >= 90.0 ? 1 : 0;
+    a += allocationOnly.eval.meanReturn >= 90.0 ? 1 : 0;
+  }
+  INFO("seeds at >= 90 of 10: AE " << ae << ", A " << a);
+  CHECK(ae >= 8);
+  CHECK(ae > a);
+}
+
+TEST_CASE("SwingUp (defaults): greedy swing-ups on most seeds", "[programs][learning]") {
+  const std::uint64_t first = test::testSeed(1);
+  int met = 0;
+  for (std::uint64_t seed = first; seed < first + 5; ++seed) {
+    const Outcome o = learnWithDefaults<SwingUpSetup>(seed);
+    INFO("seed " << seed << ": " << o.eval.successes << " of " << o.eval.episodes
+                 << " greedy episodes upright > 10 s");
+    CHECK(o.firstSuccess.has_value());
+    met += 2 * o.eval.successes >= o.eval.episodes ? 1 : 0;
+  }
+  INFO(met << " of 5 seeds succeed in at least half their greedy episodes");
+  CHECK(met >= 3);
+}
+
+TEST_CASE("Maze (defaults): both growth policies find the goal on most seeds",
+          "[programs][learning]") {
+  const std::uint64_t first = test::testSeed(1);
+  int ae = 0, a = 0;
+  for (std::uint64_t seed = first; seed < first + 5; ++seed) {
+    ae += learnWithDefaults<MazeSetup, AeGsbfnGrowth>(seed).firstSuccess ? 1 : 0;
+    a += learnWithDefaults<MazeSetup, AGsbfnGrowth>(seed).firstSuccess ? 1 : 0;
+  }
+  INFO("seeds that reached the goal in training, of 5: AE " << ae << ", A " << a);
+  CHECK(ae >= 3);
+  CHECK(a >= 3);
 }
 
 TEST_CASE("ParameterTable: unknown keys and bad values name the key, file and line",
@@ -159,6 +227,10 @@ TEST_CASE("aegsbfn-pendulum: bad flags and configs exit non-zero and create no -
              Catch::Contains(cfg.string() + ":3: agent.nope: unknown key"));
   { std::ofstream(cfg) << "agent:\n  actor_shape: [1, 2]\n"; }  // 2 entries for a 3-D state
   CHECK(run(exe, "--trials 2 --config " + cfg.string() + " --out " + out.string()) == 2);
+  CHECK_FALSE(fs::exists(out));
+  { std::ofstream(cfg) << "agent:\n  actor_lambda: 1.5\n"; }  // outside [0, 1]
+  CHECK_THAT(runOutput(exe, "--trials 2 --config " + cfg.string() + " --out " + out.string()),
+             Catch::Contains("agent.actor_lambda"));
   CHECK_FALSE(fs::exists(out));
   { std::ofstream(cfg) << "agent:\n  gamma: 1.5\n"; }
   CHECK_THAT(runOutput(exe, "--trials 2 --config " + cfg.string() + " --out " + out.string()),
