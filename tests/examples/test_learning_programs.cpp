@@ -279,6 +279,28 @@ TEST_CASE("aegsbfn-pendulum: a short run writes every output; same seed, same ro
   CHECK(rowsA == monitorRowsWithoutTime(a / "monitor.csv"));
   for (const auto& p : {a, b, c, d}) fs::remove_all(p);
 }
+
+TEST_CASE("aegsbfn-pendulum: --resume from a checkpoint repeats the uninterrupted run",
+          "[programs][cli]") {
+  // The actor trace (agent.actor_lambda, set by the program's hook after the
+  // checkpoint is loaded) must carry over: the resumed trials and the greedy
+  // evaluation equal those of the run that was not interrupted.
+  const std::string exe = AEGSBFN_PENDULUM_EXE;
+  const fs::path a = freshDir("resumeA");
+  REQUIRE(run(exe, "--seed 3 --trials 10 --eval 2 --checkpoint-every 5 --out " + a.string()) == 0);
+  const fs::path ckpt = a / "checkpoints" / "checkpoint-0000000005.aegc";
+  REQUIRE(fs::exists(ckpt));
+  const auto rows = monitorRowsWithoutTime(a / "monitor.csv");
+  REQUIRE(rows.size() == 10);
+  const double straight = YAML::LoadFile((a / "summary.json").string())["eval_mean_return"].as<double>();
+  REQUIRE(run(exe, "--config " + (a / "config.yaml").string() + " --resume " + ckpt.string() +
+                       " --out " + a.string()) == 0);
+  CHECK(monitorRowsWithoutTime(a / "monitor.csv") == rows);
+  const YAML::Node s = YAML::LoadFile((a / "summary.json").string());
+  CHECK(s["trials"].as<int>() == 10);
+  CHECK(s["eval_mean_return"].as<double>() == straight);
+  fs::remove_all(a);
+}
 #endif
 
 #ifdef AEGSBFN_MOUNTAINCAR_EXE
