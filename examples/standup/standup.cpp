@@ -7,7 +7,9 @@
 // 1, 0.57, 1, 0.57, 1, 0.57) for actor and critic, delta_max 0.5, a_min 0.4,
 // T_add 1 s, eta 0.9, xi_max 5, T_erase 3 s. The chapter does not say which
 // exploration noise it used; this program uses low-pass-filtered Gaussian
-// noise (Morimoto & Doya), sigma 1.0 (pre-squash units), tau 0.1 s.
+// noise (Morimoto & Doya), sigma 1.0 (pre-squash units), tau 0.1 s; optionally
+// scaled down where the critic's value is high (noise.v0/v1/min_scale, off by
+// default; value_scaled_low_pass_noise.hpp).
 // Task parameters and their readings: docs/standup.md.
 //
 // Extra outputs in --out: trajectory-trial-NNNNN.csv of the first successful
@@ -26,9 +28,9 @@
 #include <string>
 
 #include "aegsbfn/io/agent_checkpoint.hpp"
-#include "aegsbfn/learning/low_pass_noise.hpp"
 #include "common/learning_program.hpp"
 #include "standup/standup_task.hpp"
+#include "standup/value_scaled_low_pass_noise.hpp"
 
 namespace {
 
@@ -74,7 +76,7 @@ std::string trajectoryName(std::uint64_t trial) {
 
 struct StandUpSetup {
   using TaskType = StandUpTask;
-  using Noise = aegsbfn::LowPassNoise;
+  using Noise = aegsbfn::examples::ValueScaledLowPassNoise;
   static constexpr int StateDim = 8;
   static constexpr int ActionDim = 3;
   static constexpr const char* program = "aegsbfn-standup";
@@ -138,6 +140,10 @@ struct StandUpSetup {
           "actor eligibility trace, decay gamma * actor_lambda per step (0: none, the paper's eq. 4)");
     t.add("noise.sigma", &noise.sigma, "low-pass noise: stationary sd, pre-squash units");
     t.add("noise.tau", &noise.tau, "low-pass noise: filter time constant, s");
+    t.add("noise.v0", &noise.v0,
+          "value scaling (on when v1 > v0; off by default): full noise where V(s) <= v0");
+    t.add("noise.v1", &noise.v1, "value scaling: noise times min_scale where V(s) >= v1");
+    t.add("noise.min_scale", &noise.minScale, "value scaling: the smallest factor, in [0, 1]");
   }
 
   void addFlags(CLI::App& app) {
@@ -255,7 +261,7 @@ struct StandUpSetup {
   void addSummary(JsonObject& j, const StandUpTask& t) const {
     j.add("action_clips", static_cast<unsigned long long>(t.actionClips()))
         .add("target_clamps", static_cast<unsigned long long>(t.targetClamps()))
-        .add("noise", "low-pass Gaussian");
+        .add("noise", noise.v1 > noise.v0 ? "low-pass Gaussian, value-scaled" : "low-pass Gaussian");
   }
 };
 

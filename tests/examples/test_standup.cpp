@@ -20,6 +20,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "standup/standup_task.hpp"
+#include "standup/value_scaled_low_pass_noise.hpp"
 
 namespace fs = std::filesystem;
 using namespace aegsbfn;
@@ -378,6 +379,50 @@ TEST_CASE("StandUpTask: sitting still for the whole trial times out without succ
   CHECK(seated.trialStats().meanAbsAction == 0.0);
 }
 
+TEST_CASE("ValueScaledLowPassNoise: off, it is LowPassNoise; on, it shrinks with the value", "[standup][noise]") {
+  using aegsbfn::examples::ValueScaledLowPassNoise;
+  LowPassNoise plain(LowPassNoise::Params{0.7, 0.1, 0.01});
+  ValueScaledLowPassNoise off(ValueScaledLowPassNoise::Params{0.7, 0.1, 0.01});
+  ValueScaledLowPassNoise::Params p{0.7, 0.1, 0.01};
+  p.v0 = -6.0;
+  p.v1 = 0.0;
+  p.minScale = 0.1;
+  ValueScaledLowPassNoise on(p);
+  CHECK_FALSE(off.scaled());
+  CHECK(on.scaled());
+  CHECK(on.scale(-10.0) == 1.0);
+  CHECK(on.scale(-6.0) == 1.0);
+  CHECK(on.scale(-3.0) == Approx(0.5));
+  CHECK(on.scale(-0.3) == 0.1);  // floor
+  CHECK(on.scale(5.0) == 0.1);
+  RandomStream ra(5), rb(5), rc(5);
+  plain.beginTrial(3);
+  off.beginTrial(3);
+  on.beginTrial(3);
+  Eigen::Vector3d a, b, c;
+  for (int k = 0; k < 50; ++k) {
+    const double v = -8.0 + 0.2 * k;  // from full noise to the floor
+    plain.sample(ra, v, a);
+    off.sample(rb, v, b);
+    on.sample(rc, v, c);
+    CHECK(b == a);  // bit for bit
+    CHECK(off.state() == plain.state());
+    for (int j = 0; j < 3; ++j) CHECK(c[j] == Approx(a[j] * on.scale(v)).epsilon(1e-15));
+    CHECK(on.state() == plain.state());  // the filter runs unscaled
+  }
+  ValueScaledLowPassNoise::Params bad{0.7, 0.1, 0.01};
+  bad.minScale = 1.5;
+  bad.tau = -1.0;
+  try {
+    ValueScaledLowPassNoise n(bad);
+    FAIL("no exception");
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    CHECK(m.find("min_scale must be in [0, 1]") != std::string::npos);
+    CHECK(m.find("tau") != std::string::npos);
+  }
+}
+
 TEST_CASE("StandUpTask: bad parameters are listed in one message", "[standup]") {
   StandUpParams p;
   p.startAngles = {0.0, 1.0};
@@ -436,6 +481,24 @@ TEST_CASE("aegsbfn-standup: a short run writes every output; --resume continues 
   const YAML::Node sb = YAML::LoadFile((b / "summary.json").string());
   CHECK(sb["actor_units"].as<int>() == s["actor_units"].as<int>());
   CHECK(sb["steps"].as<long>() == s["steps"].as<long>());
+
+  // with the value scaling on, a resumed run repeats the uninterrupted one too
+  const fs::path c = freshDir("c"), d = freshDir("d"), cfg = freshDir("cfg");
+  fs::create_directories(cfg);
+  std::ofstream(cfg / "scaled.yaml") << "noise:\n  v0: -6\n  v1: 0\n  min_scale: 0.1\n";
+  const std::string scaled = " --config " + (cfg / "scaled.yaml").string();
+  REQUIRE(run("--trials 4 --seed 7 --eval 0 --checkpoint-every 2" + scaled + " --out " + c.string()) == 0);
+  REQUIRE(run("--trials 2 --seed 7 --eval 0 --checkpoint-every 2" + scaled + " --out " + d.string()) == 0);
+  REQUIRE(run("--trials 4 --eval 0 --config " + (d / "config.yaml").string() + " --resume " +
+              (d / "checkpoints/checkpoint-0000000002.aegc").string() + " --out " + d.string()) == 0);
+  CHECK(rowsWithoutTime(d / "monitor.csv") == rowsWithoutTime(c / "monitor.csv"));
+  CHECK(rowsWithoutTime(c / "monitor.csv") != rowsWithoutTime(a / "monitor.csv"));  // the scaling acts
+  // a checkpoint of the unscaled run does not load into a scaled agent
+  CHECK(run("--trials 4 --eval 0" + scaled + " --resume " +
+            (a / "checkpoints/checkpoint-0000000002.aegc").string() + " --out " + d.string()) != 0);
+  fs::remove_all(c);
+  fs::remove_all(d);
+  fs::remove_all(cfg);
 
   CHECK(run("--trials 2 --out " + a.string()) == 2);  // holds a run
   CHECK(run("--replay " + (a / "checkpoints/checkpoint-0000000004.aegc").string() + " --out " +
