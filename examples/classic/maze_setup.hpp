@@ -9,11 +9,13 @@
 // paper's 0.5 lets the networks grow to a few units only); the paper's other
 // AE values (a_min 0.4, T_add 1 s, eta 0.9, xi_max 5, T_erase 3 s); 200
 // trials. Config files for the paper's values and for the lingering variant
-// are in examples/classic/configs/.
+// are in examples/classic/configs/. The summary adds failed_trials_run and
+// failed_in_dead_end (failed trials of this invocation that ended in the cup).
 //
 // Thread safety: plain data.
 #pragma once
 
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
@@ -24,6 +26,7 @@
 #include "classic/maze.hpp"
 #include "common/learning_program.hpp"
 #include "common/parameter_table.hpp"
+#include "common/run_outputs.hpp"
 
 namespace aegsbfn::examples {
 
@@ -84,6 +87,39 @@ struct MazeSetup {
     actorTrace.apply(agent);
     return std::nullopt;
   }
+
+  /// The box spanned by the walls (for the default walls, the cup
+  /// [4.5, 6] x [3.5, 6.5] m): a failed trial that ends inside it ended in
+  /// the dead end.
+  [[nodiscard]] static bool inDeadEnd(const Maze& m) {
+    const auto& walls = m.params().walls;
+    if (walls.empty()) return false;
+    double x0 = walls[0].x0, x1 = walls[0].x0, y0 = walls[0].y0, y1 = walls[0].y0;
+    for (const Maze::Wall& w : walls) {
+      x0 = std::min({x0, w.x0, w.x1});
+      x1 = std::max({x1, w.x0, w.x1});
+      y0 = std::min({y0, w.y0, w.y1});
+      y1 = std::max({y1, w.y0, w.y1});
+    }
+    const Maze::State p = m.observation();
+    return p(0) >= x0 && p(0) <= x1 && p(1) >= y0 && p(1) <= y1;
+  }
+
+  /// Counts the failed trials of this invocation that ended in the dead end
+  /// (after --resume: the trials since the checkpoint).
+  template <class Agent>
+  void afterTrial(Agent& /*agent*/, Maze& task, const TrialStats& s,
+                  const std::optional<std::filesystem::path>& /*out*/) {
+    if (s.success.value_or(false)) return;
+    ++failedTrials;
+    if (inDeadEnd(task)) ++failedInDeadEnd;
+  }
+  void addSummary(JsonObject& summary, const Maze& /*task*/) const {
+    summary.add("failed_trials_run", failedTrials).add("failed_in_dead_end", failedInDeadEnd);
+  }
+
+  long long failedTrials = 0;      ///< failed trials run by this invocation
+  long long failedInDeadEnd = 0;   ///< of those, ended inside the cup
 };
 
 }  // namespace aegsbfn::examples

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "classic/maze.hpp"
@@ -193,6 +194,46 @@ TEST_CASE("MountainCar: truncated after 999 steps, resets from seeds", "[classic
   MountainCarContinuous a, b;
   RandomStream ra(9), rb(9);
   for (int k = 0; k < 100; ++k) CHECK(a.reset(ra) == b.reset(rb));
+}
+
+TEST_CASE("MountainCar: full force along the velocity reaches the goal but scores below 90",
+          "[classic][mountaincar]") {
+  // Why the greedy target (mean >= 90) needs a learned policy that pushes
+  // with less than full force: the bang-bang rule a = sign(v) gets to the
+  // goal from every start but pays 0.1 per step for about 100 steps.
+  // Halving the force takes longer and scores higher (docs/classic.md).
+  auto meanReturn = [](double force, double& meanSteps) {
+    MountainCarContinuous task;
+    const RandomStream root(aegsbfn::test::testSeed(5));
+    double total = 0.0, steps = 0.0;
+    const int starts = 200;
+    for (int k = 0; k < starts; ++k) {
+      RandomStream rng = root.split(std::uint64_t(k));
+      auto s = task.reset(rng);
+      for (;;) {
+        const auto t = task.step(MountainCarContinuous::Action(s(1) >= 0.0 ? force : -force));
+        total += t.reward;
+        s = t.next;
+        if (t.terminal || t.truncated) {
+          REQUIRE(t.terminal);  // the goal, not the time limit
+          break;
+        }
+      }
+      steps += task.steps();
+    }
+    meanSteps = steps / starts;
+    return total / starts;
+  };
+  double fullSteps = 0.0, halfSteps = 0.0;
+  const double full = meanReturn(1.0, fullSteps);
+  const double half = meanReturn(0.5, halfSteps);
+  INFO("full force: mean return " << full << " in " << fullSteps << " steps; half force: " << half
+                                  << " in " << halfSteps << " steps");
+  CHECK(full < 90.0);
+  CHECK(full > 85.0);
+  CHECK(fullSteps > 100.0);
+  CHECK(half > 90.0);
+  CHECK(halfSteps > fullSteps);
 }
 
 // ------------------------------------------------------------------- SwingUp
