@@ -70,7 +70,8 @@ struct MazeSetup {
     actorTrace.declare(t);
     t.add("task.max_steps", &task.maxSteps, "steps per trial");
     t.add("task.goal_reward", &task.goalReward, "reward of the step that enters the goal");
-    t.add("task.distance_scale", &task.distanceScale, "per-step reward is -this * distance to goal (1/m)");
+    t.add("task.distance_scale", &task.distanceScale,
+          "per-step reward is -this * distance to goal (1/m)");
     t.add("task.dt", &task.dt, "s per step (must equal agent.dt)");
     t.add("noise.sigma", &noise.sigma, "white Gaussian exploration noise, pre-squash units");
   }
@@ -118,8 +119,8 @@ struct MazeSetup {
     summary.add("failed_trials_run", failedTrials).add("failed_in_dead_end", failedInDeadEnd);
   }
 
-  long long failedTrials = 0;      ///< failed trials run by this invocation
-  long long failedInDeadEnd = 0;   ///< of those, ended inside the cup
+  long long failedTrials = 0;     ///< failed trials run by this invocation
+  long long failedInDeadEnd = 0;  ///< of those, ended inside the cup
 };
 
 }  // namespace aegsbfn::examples

@@ -66,8 +66,10 @@ struct MountainCarSetup {
   void declare(ParameterTable& t) {
     actorTrace.declare(t);
     t.add("task.max_steps", &task.maxSteps, "steps per episode (MountainCarContinuous-v0: 999)");
-    t.add("task.float32_state", &task.float32State, "round the state to float32 each step, as the source");
-    t.add("noise.sigma", &noise.sigma, "low-pass Gaussian noise: stationary sigma, pre-squash units");
+    t.add("task.float32_state", &task.float32State,
+          "round the state to float32 each step, as the source");
+    t.add("noise.sigma", &noise.sigma,
+          "low-pass Gaussian noise: stationary sigma, pre-squash units");
     t.add("noise.tau", &noise.tau, "low-pass Gaussian noise: time constant, in steps");
   }
   [[nodiscard]] MountainCarContinuous makeTask() const { return MountainCarContinuous(task); }

@@ -68,7 +68,8 @@ struct SwingUpSetup {
     t.add("task.start_hanging_down", &task.startHangingDown,
           "start at theta = pi (+- start_noise) instead of Doya's theta ~ U[-pi, pi]");
     t.add("task.start_noise", &task.startNoise, "rad, with start_hanging_down");
-    t.add("task.over_rotation_reward", &task.overRotationReward, "reward of an over-rotation failure");
+    t.add("task.over_rotation_reward", &task.overRotationReward,
+          "reward of an over-rotation failure");
     t.add("noise.sigma0", &noise.sigma0, "value-scaled noise: largest sigma, pre-squash units");
     t.add("noise.v0", &noise.v0, "value-scaled noise: sigma0 at or below this value");
     t.add("noise.v1", &noise.v1, "value-scaled noise: no noise at or above this value");

@@ -270,7 +270,9 @@ TEST_CASE("SwingUp: torque is clipped to 5, energy is kept without friction",
   p.overRotationAngle = 0.0;
   SwingUp free(p);
   free.setState(pi - 0.5, 0.0);
-  auto energy = [&] { return 0.5 * free.thetaDot() * free.thetaDot() + 9.8 * std::cos(free.theta()); };
+  auto energy = [&] {
+    return 0.5 * free.thetaDot() * free.thetaDot() + 9.8 * std::cos(free.theta());
+  };
   const double e0 = energy();
   for (int k = 0; k < 1000; ++k) free.step(SwingUp::Action(0.0));
   CHECK(energy() == Approx(e0).margin(1e-5));

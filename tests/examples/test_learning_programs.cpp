@@ -29,7 +29,8 @@ using namespace aegsbfn::examples;
 namespace {
 
 fs::path freshDir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("aegsbfn-test-" + name + "-" + std::to_string(::getpid()));
+  const fs::path p =
+      fs::temp_directory_path() / ("aegsbfn-test-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(p);
   return p;
 }
@@ -185,9 +186,7 @@ TEST_CASE("ParameterTable: unknown keys and bad values name the key, file and li
   t.add("run.growth", &growth, "growth", {"ae", "a", "none"});
   t.add("agent.shape", &shape, "shape");
   const fs::path f = freshDir("cfg.yaml");
-  {
-    std::ofstream(f) << "agent:\n  gamma: 0.5\n  gama: 0.1\n  shape: [1, x]\nrun:\n  growth: b\n";
-  }
+  { std::ofstream(f) << "agent:\n  gamma: 0.5\n  gama: 0.1\n  shape: [1, x]\nrun:\n  growth: b\n"; }
   try {
     t.load(f.string());
     FAIL("no error");
@@ -198,9 +197,7 @@ TEST_CASE("ParameterTable: unknown keys and bad values name the key, file and li
     CHECK_THAT(m, Catch::Contains(":6: run.growth: expected one of ae, a, none, got 'b'"));
   }
   CHECK(gamma == 0.9);  // nothing assigned from an invalid file
-  {
-    std::ofstream(f) << "agent:\n  gamma: 0.5\n  shape: [2, 3.5]\n";
-  }
+  { std::ofstream(f) << "agent:\n  gamma: 0.5\n  shape: [2, 3.5]\n"; }
   t.load(f.string());
   CHECK(gamma == 0.5);
   CHECK(shape == std::vector<double>{2.0, 3.5});
@@ -265,7 +262,8 @@ TEST_CASE("aegsbfn-pendulum: a short run writes every output; same seed, same ro
   std::string first, header;
   std::getline(monitor, first);
   std::getline(monitor, header);
-  CHECK_THAT(first, Catch::StartsWith("#{\"t_start\": ") && Catch::Contains("\"env_id\": \"Pendulum-v1\"}"));
+  CHECK_THAT(first, Catch::StartsWith("#{\"t_start\": ") &&
+                        Catch::Contains("\"env_id\": \"Pendulum-v1\"}"));
   CHECK(header == "r,l,t,trial,success,actor_units,critic_units,allocations,eliminations");
   const auto rowsA = monitorRowsWithoutTime(a / "monitor.csv");
   CHECK(rowsA.size() == 5);
@@ -292,7 +290,8 @@ TEST_CASE("aegsbfn-pendulum: --resume from a checkpoint repeats the uninterrupte
   REQUIRE(fs::exists(ckpt));
   const auto rows = monitorRowsWithoutTime(a / "monitor.csv");
   REQUIRE(rows.size() == 10);
-  const double straight = YAML::LoadFile((a / "summary.json").string())["eval_mean_return"].as<double>();
+  const double straight =
+      YAML::LoadFile((a / "summary.json").string())["eval_mean_return"].as<double>();
   REQUIRE(run(exe, "--config " + (a / "config.yaml").string() + " --resume " + ckpt.string() +
                        " --out " + a.string()) == 0);
   CHECK(monitorRowsWithoutTime(a / "monitor.csv") == rows);
