@@ -441,6 +441,41 @@ TEST_CASE("StandUpTask: bad parameters are listed in one message", "[standup]") 
   }
 }
 
+TEST_CASE("aegsbfn-standup: the shipped presets load and run", "[standup][program]") {
+  const fs::path presets = fs::path(__FILE__).parent_path() / "../../examples/standup/presets";
+  REQUIRE(fs::is_directory(presets));
+  int n = 0;
+  for (const auto& entry : fs::directory_iterator(presets)) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++n;
+    const fs::path out = freshDir("preset-" + entry.path().stem().string());
+    INFO(entry.path().string());
+    CHECK(run("--trials 2 --eval 0 --config " + entry.path().string() + " --out " + out.string()) == 0);
+    // the run's resolved config holds every key the preset sets, with its value
+    const YAML::Node preset = YAML::LoadFile(entry.path().string());
+    const YAML::Node resolved = YAML::LoadFile((out / "config.yaml").string());
+    for (const auto& section : preset)
+      for (const auto& key : section.second) {
+        const std::string s = section.first.as<std::string>(), k = key.first.as<std::string>();
+        INFO(s << "." << k);
+        REQUIRE(resolved[s][k]);
+        if (key.second.IsSequence()) {
+          REQUIRE(resolved[s][k].size() == key.second.size());
+          for (std::size_t i = 0; i < key.second.size(); ++i)
+            CHECK(resolved[s][k][i].as<double>() == Approx(key.second[i].as<double>()));
+        } else {
+          double v = 0.0;
+          if (YAML::convert<double>::decode(key.second, v))
+            CHECK(resolved[s][k].as<double>() == Approx(v));
+          else
+            CHECK(resolved[s][k].as<std::string>() == key.second.as<std::string>());
+        }
+      }
+    fs::remove_all(out);
+  }
+  CHECK(n >= 1);
+}
+
 TEST_CASE("aegsbfn-standup: a short run writes every output; --resume continues it", "[standup][program]") {
   const fs::path a = freshDir("a"), b = freshDir("b");
   REQUIRE(run("--trials 4 --seed 7 --eval 1 --checkpoint-every 2 --out " + a.string()) == 0);

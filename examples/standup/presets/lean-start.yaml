@@ -1,0 +1,18 @@
+# aegsbfn-standup --config examples/standup/presets/lean-start.yaml
+#
+# NOT a working stand-up preset (0 successes in 3000 trials on seeds 0-2):
+# the best-progressing setting found so far, kept as the starting point for
+# the next attempt. The paper's learner and parameters, with two changes:
+# - a leaned seated start: hip -2.0 rad, knee 110 deg, ankle -0.44 rad (the
+#   scripted stand-up's first second done; it sits still with constant
+#   targets, and the script's extension from it stands);
+# - gentler exploration: low-pass noise sigma 0.3 instead of 1.0.
+# With it the robot learns to rise (mean highest chest 0.34 m by trial ~1200
+# on seeds 0 and 2; standing is 0.351 m) but falls about 1 s into every
+# trial: the paper's second stage, not its third. Seed 1 stops rising and
+# falls backward. AE-GSBFN actor units at trial 3000, seed 0: 158 (A-GSBFN
+# 373). Measurements and commands: docs/reproducing.md, "Third session".
+task:
+  start_angles: [-2.0, 1.9198622, -0.44]
+noise:
+  sigma: 0.3
