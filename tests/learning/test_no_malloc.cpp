@@ -104,7 +104,11 @@ const Eigen::VectorXd paperShape =
 TEST_CASE("the detectors work", "[learning][no_malloc]") {
   REQUIRE_THROWS_WITH(heapCallsDuring([] { Eigen::VectorXd v(10); }),
                       Catch::Contains("is_malloc_allowed"));
+#if AEGSBFN_TEST_COUNT_NEW
   REQUIRE(heapCallsDuring([] { std::vector<int> v(3); }) == 1);
+#else
+  WARN("operator new is not counted under AddressSanitizer (see above)");
+#endif
   REQUIRE(heapCallsDuring([] { Eigen::Matrix<double, 8, 1> v = Eigen::Matrix<double, 8, 1>::Ones(); (void)v; }) == 0);
 }
 
