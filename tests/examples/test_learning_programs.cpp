@@ -163,17 +163,19 @@ TEST_CASE("SwingUp (defaults): greedy swing-ups on most seeds", "[programs][lear
   CHECK(met >= 3);
 }
 
-TEST_CASE("Maze (defaults): both growth policies find the goal on most seeds",
+TEST_CASE("Maze (defaults): the goal is found on most seeds (A-GSBFN) and on several (AE-GSBFN)",
           "[programs][learning]") {
+  // docs/classic.md: with the paper's AE values AE-GSBFN reaches the goal on
+  // fewer seeds than A-GSBFN (41 against 50 of seeds 1-60).
   const std::uint64_t first = test::testSeed(1);
   int ae = 0, a = 0;
-  for (std::uint64_t seed = first; seed < first + 5; ++seed) {
+  for (std::uint64_t seed = first; seed < first + 10; ++seed) {
     ae += learnWithDefaults<MazeSetup, AeGsbfnGrowth>(seed).firstSuccess ? 1 : 0;
     a += learnWithDefaults<MazeSetup, AGsbfnGrowth>(seed).firstSuccess ? 1 : 0;
   }
-  INFO("seeds that reached the goal in training, of 5: AE " << ae << ", A " << a);
-  CHECK(ae >= 3);
-  CHECK(a >= 3);
+  INFO("seeds that reached the goal in training, of 10: AE " << ae << ", A " << a);
+  CHECK(a >= 6);
+  CHECK(ae >= 4);
 }
 
 TEST_CASE("ParameterTable: unknown keys and bad values name the key, file and line",
