@@ -1,8 +1,8 @@
 # aegsbfn-standup --config examples/standup/presets/lean-start.yaml
 #
-# NOT a working stand-up preset (0 successes in 3000 trials on seeds 0-2):
-# the best-progressing setting found so far, kept as the starting point for
-# the next attempt. The paper's learner and parameters, with two changes:
+# NOT a working stand-up preset (0 successes in 3000 trials on seeds 0-2;
+# presets/lean-slow.yaml is the one that stood up): the step before it,
+# kept for comparison. The paper's learner and parameters, with two changes:
 # - a leaned seated start: hip -2.0 rad, knee 110 deg, ankle -0.44 rad (the
 #   scripted stand-up's first second done; it sits still with constant
 #   targets, and the script's extension from it stands);

@@ -1,0 +1,29 @@
+# aegsbfn-standup --config examples/standup/presets/lean-slow.yaml
+#
+# The first setting with which the learner stood up and kept its balance on
+# this model (seed 0: first success at trial 2824, 4 successes in 3000
+# trials; other seeds and the A-GSBFN comparison: docs/reproducing.md,
+# "Third session"). The paper's learner and parameters (gamma 0.9, alpha
+# 0.1, beta 0.02, lambda 0.6, the paper's growth parameters) with four
+# changes, none of them the paper's:
+# - a leaned seated start: hip -2.0 rad, knee 110 deg, ankle -0.44 rad (the
+#   scripted stand-up's first second done; it sits still with constant
+#   targets);
+# - half the action bound, u_max = pi/72 rad per 10 ms step (the scripted
+#   stand-up needs 0.011): slower rises that do not topple;
+# - low-pass noise sigma 0.6 (instead of 1.0; with the halved u_max about
+#   the target motion of sigma 0.3 at pi/36);
+# - the noise scaled down where the critic's value is high (v0 -6: full
+#   noise at about the seated value, v1 -1: a tenth of it at about the
+#   standing value), so that a robot that is up is not pushed over by its
+#   own exploration.
+agent:
+  u_max: [0.04363323129985824]
+task:
+  u_max: 0.04363323129985824
+  start_angles: [-2.0, 1.9198622, -0.44]
+noise:
+  sigma: 0.6
+  v0: -6
+  v1: -1
+  min_scale: 0.1
