@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 
 #include "classic/maze.hpp"
@@ -34,13 +35,19 @@ TEST_CASE("Pendulum: one step equals the Gymnasium formulas", "[classic][pendulu
   CHECK(task.thetaDot() == Approx(1.3561032386).margin(1e-9));
   CHECK(task.theta() == Approx(1.0678051619).margin(1e-9));
   CHECK(t.reward == Approx(-1.02725).margin(1e-12));
-  // The same step written out again from pendulum.py.
+  // The same step written out again from pendulum.py, to within 2 ulp: the
+  // literal expression here may be folded at compile time while the task
+  // computes at run time, and their last bits can differ (they do with
+  // clang 14).
   const double newThDot = 0.5 + (3.0 * 10.0 / 2.0 * std::sin(1.0) + 3.0 * 1.5) * 0.05;
-  CHECK(task.thetaDot() == newThDot);
-  CHECK(task.theta() == 1.0 + newThDot * 0.05);
-  CHECK(t.next(0) == std::cos(1.0 + newThDot * 0.05));
-  CHECK(t.next(1) == std::sin(1.0 + newThDot * 0.05));
-  CHECK(t.next(2) == newThDot);
+  const auto within2Ulp = [](double x, double ref) {
+    return std::abs(x - ref) <= 2.0 * std::numeric_limits<double>::epsilon() * std::abs(ref);
+  };
+  CHECK(within2Ulp(task.thetaDot(), newThDot));
+  CHECK(within2Ulp(task.theta(), 1.0 + newThDot * 0.05));
+  CHECK(within2Ulp(t.next(0), std::cos(1.0 + newThDot * 0.05)));
+  CHECK(within2Ulp(t.next(1), std::sin(1.0 + newThDot * 0.05)));
+  CHECK(within2Ulp(t.next(2), newThDot));
   CHECK_FALSE(t.terminal);
   CHECK_FALSE(t.truncated);
 }

@@ -110,8 +110,10 @@ TEST_CASE("a non-finite reward or next state skips the update, weights bit-ident
 
 TEST_CASE("a non-finite TD error from finite inputs skips the update", "[learning][reliability][L5]") {
   Agent agent = makeAgent(6);
-  // every critic weight at the largest double: V is finite, r + gamma V' - V overflows
-  agent.criticNetwork().weightMatrix().setConstant(std::numeric_limits<double>::max());
+  // every critic weight at half the largest double: V = w * sum b stays finite
+  // whatever the rounding of sum b (~1 +- a few ulp), r + gamma V' - V with
+  // r = max overflows
+  agent.criticNetwork().weightMatrix().setConstant(std::numeric_limits<double>::max() / 2);
   const Eigen::Vector3d s0(0.1, -0.2, 0.3), s1(0.2, -0.1, 0.25);
   agent.beginTrial(s0);
   REQUIRE(std::isfinite(agent.currentValue()));
