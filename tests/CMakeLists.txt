@@ -27,7 +27,10 @@ function(aegsbfn_add_test name)
   # test can carry only one label: the given labels are joined with '-'
   # ("unit-simbody"). ctest -L/-LE match labels as regular expressions, so
   # `-L simbody` and `-LE long` still select by any part.
-  set(labels unit)
+  # Default labels: unit and the area (the folder the call comes from), so
+  # that `ctest -L learning` selects every test of tests/learning/.
+  get_filename_component(area "${CMAKE_CURRENT_SOURCE_DIR}" NAME)
+  set(labels unit ${area})
   if(ARG_LABELS)
     set(labels ${ARG_LABELS})
   endif()
