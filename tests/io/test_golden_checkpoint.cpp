@@ -54,7 +54,7 @@ Expected readExpected(const std::filesystem::path& p) {
   return e;
 }
 
-/// The file was written by this compiler with these flags (then outputs must be bit-identical).
+/// The file was written by this compiler with these flags.
 bool writtenByThisBuild(const std::vector<std::uint8_t>& bytes, const std::string& source) {
   const io::Checkpoint c = io::decodeCheckpoint(bytes, source);
   const auto here = io::systemInfo();
@@ -90,15 +90,18 @@ void checkGolden(const std::string& name, Index stateDim) {
     bool same = true;
     for (Index j = 0; j < y.size(); ++j) {
       const double want = e.outputs[k][std::size_t(j)];
-      // Bit-exact with the compiler that wrote the file; a few ulps across compilers.
+      // Within a few ulps: the loaded model is bit-identical (the re-save
+      // check above), but the last bits of its outputs depend on the
+      // compiler and on the library's evaluation kernel, which may change
+      // between versions (it did when evaluate() got its own exp kernel).
       CHECK(close(double(y(j)), want, std::numeric_limits<typename Net::ScalarType>::epsilon()));
       same = same && double(y(j)) == want;
     }
     exact += same;
   }
-  // With the compiler and flags that wrote the file, every output is bit-identical.
-  INFO(name << ": " << exact << " of 100 outputs bit-identical");
-  if (writtenByThisBuild(bytes, file.string())) CHECK(exact == 100);
+  // Reported, not required (see above).
+  if (writtenByThisBuild(bytes, file.string()))
+    WARN(name << ": " << exact << " of 100 outputs bit-identical with the build that wrote it");
 }
 }  // namespace
 
@@ -127,6 +130,6 @@ TEST_CASE("golden agent checkpoint, format 1.0", "[io][golden][agent]") {
     CHECK(close(v, e.outputs[k][1], std::numeric_limits<double>::epsilon()));
     exact += u == e.outputs[k][0] && v == e.outputs[k][1];
   }
-  INFO(exact << " of 100 bit-identical");
-  if (writtenByThisBuild(bytes, file.string())) CHECK(exact == 100);
+  if (writtenByThisBuild(bytes, file.string()))
+    WARN(exact << " of 100 outputs bit-identical with the build that wrote it");
 }
