@@ -22,7 +22,6 @@
 #include <string>
 
 #include "aegsbfn/learning/white_gaussian_noise.hpp"
-#include "classic/actor_trace_option.hpp"
 #include "classic/maze.hpp"
 #include "common/learning_program.hpp"
 #include "common/parameter_table.hpp"
@@ -42,7 +41,6 @@ struct MazeSetup {
 
   Maze::Params task;
   Noise::Params noise{.sigma = 1.0};
-  ActorTraceOption actorTrace{.lambda = 0.0};
   AgentConfig agent = [] {
     AgentConfig c;
     c.gamma = 0.95;
@@ -67,7 +65,6 @@ struct MazeSetup {
   }();
 
   void declare(ParameterTable& t) {
-    actorTrace.declare(t);
     t.add("task.max_steps", &task.maxSteps, "steps per trial");
     t.add("task.goal_reward", &task.goalReward, "reward of the step that enters the goal");
     t.add("task.distance_scale", &task.distanceScale,
@@ -82,12 +79,6 @@ struct MazeSetup {
     return Maze(task);
   }
   [[nodiscard]] Noise makeNoise(double /*dt*/) const { return Noise(noise); }
-  template <class Agent>
-  std::optional<int> beforeTraining(Agent& agent, Maze& /*task*/,
-                                    const std::optional<std::filesystem::path>& /*out*/) {
-    actorTrace.apply(agent);
-    return std::nullopt;
-  }
 
   /// The box spanned by the walls (for the default walls, the cup
   /// [4.5, 6] x [3.5, 6.5] m): a failed trial that ends inside it ended in

@@ -14,11 +14,8 @@
 // Thread safety: plain data.
 #pragma once
 
-#include <filesystem>
-#include <optional>
 
 #include "aegsbfn/learning/low_pass_noise.hpp"
-#include "classic/actor_trace_option.hpp"
 #include "classic/mountain_car.hpp"
 #include "common/learning_program.hpp"
 #include "common/parameter_table.hpp"
@@ -37,7 +34,6 @@ struct MountainCarSetup {
 
   MountainCarContinuous::Params task;
   Noise::Params noise{.sigma = 1.5, .tau = 20.0, .dt = 1.0};
-  ActorTraceOption actorTrace{.lambda = 0.0};
   AgentConfig agent = [] {
     AgentConfig c;
     c.gamma = 0.995;
@@ -64,7 +60,6 @@ struct MountainCarSetup {
   }();
 
   void declare(ParameterTable& t) {
-    actorTrace.declare(t);
     t.add("task.max_steps", &task.maxSteps, "steps per episode (MountainCarContinuous-v0: 999)");
     t.add("task.float32_state", &task.float32State,
           "round the state to float32 each step, as the source");
@@ -77,12 +72,6 @@ struct MountainCarSetup {
     Noise::Params p = noise;
     p.dt = dt;
     return Noise(p);
-  }
-  template <class Agent>
-  std::optional<int> beforeTraining(Agent& agent, MountainCarContinuous& /*task*/,
-                                    const std::optional<std::filesystem::path>& /*out*/) {
-    actorTrace.apply(agent);
-    return std::nullopt;
   }
 };
 

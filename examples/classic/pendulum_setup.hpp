@@ -13,11 +13,8 @@
 // Thread safety: plain data.
 #pragma once
 
-#include <filesystem>
-#include <optional>
 
 #include "aegsbfn/learning/white_gaussian_noise.hpp"
-#include "classic/actor_trace_option.hpp"
 #include "classic/pendulum.hpp"
 #include "common/learning_program.hpp"
 #include "common/parameter_table.hpp"
@@ -36,13 +33,13 @@ struct PendulumSetup {
 
   Pendulum::Params task;
   Noise::Params noise{.sigma = 1.5};
-  ActorTraceOption actorTrace{.lambda = 0.6};
   AgentConfig agent = [] {
     AgentConfig c;
     c.gamma = 0.95;
     c.alpha = 0.05;
     c.beta = 0.5;
     c.lambda = 0.6;
+    c.actorLambda = 0.6;
     c.dt = 0.05;
     c.uMax = {2.0};
     c.actorShape = {2.0, 2.0, 0.5};
@@ -66,7 +63,6 @@ struct PendulumSetup {
   }();
 
   void declare(ParameterTable& t) {
-    actorTrace.declare(t);
     t.add("task.max_steps", &task.maxSteps, "steps per episode (Pendulum-v1: 200)");
     t.add("task.initial_angle", &task.initialAngle, "theta(0) ~ U[-this, this], rad (pi)");
     t.add("task.initial_speed", &task.initialSpeed, "thetadot(0) ~ U[-this, this], rad/s (1)");
@@ -74,12 +70,6 @@ struct PendulumSetup {
   }
   [[nodiscard]] Pendulum makeTask() const { return Pendulum(task); }
   [[nodiscard]] Noise makeNoise(double /*dt*/) const { return Noise(noise); }
-  template <class Agent>
-  std::optional<int> beforeTraining(Agent& agent, Pendulum& /*task*/,
-                                    const std::optional<std::filesystem::path>& /*out*/) {
-    actorTrace.apply(agent);
-    return std::nullopt;
-  }
 };
 
 }  // namespace aegsbfn::examples

@@ -12,13 +12,10 @@
 // Thread safety: plain data.
 #pragma once
 
-#include <filesystem>
-#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "aegsbfn/learning/value_scaled_noise.hpp"
-#include "classic/actor_trace_option.hpp"
 #include "classic/swing_up.hpp"
 #include "common/learning_program.hpp"
 #include "common/parameter_table.hpp"
@@ -37,7 +34,6 @@ struct SwingUpSetup {
 
   SwingUp::Params task;
   Noise::Params noise{.sigma0 = 1.0, .v0 = -25.0, .v1 = 25.0};
-  ActorTraceOption actorTrace{.lambda = 0.0};
   AgentConfig agent = [] {
     AgentConfig c;
     c.gamma = 0.98;
@@ -62,7 +58,6 @@ struct SwingUpSetup {
   }();
 
   void declare(ParameterTable& t) {
-    actorTrace.declare(t);
     t.add("task.dt", &task.dt, "control period, s (must equal agent.dt)");
     t.add("task.trial_seconds", &task.trialSeconds, "trial length, s");
     t.add("task.start_hanging_down", &task.startHangingDown,
@@ -81,12 +76,6 @@ struct SwingUpSetup {
     return SwingUp(task);
   }
   [[nodiscard]] Noise makeNoise(double /*dt*/) const { return Noise(noise); }
-  template <class Agent>
-  std::optional<int> beforeTraining(Agent& agent, SwingUp& /*task*/,
-                                    const std::optional<std::filesystem::path>& /*out*/) {
-    actorTrace.apply(agent);
-    return std::nullopt;
-  }
 };
 
 }  // namespace aegsbfn::examples

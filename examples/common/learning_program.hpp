@@ -93,6 +93,9 @@ struct AgentConfig {
   double alpha = 0.1;   ///< actor rate (eq. 4)
   double beta = 0.02;   ///< critic rate (eq. 5)
   double lambda = 0.6;  ///< trace decay (eq. 6)
+  /// Opt-in actor eligibility trace, decay gamma * actorLambda per step, in
+  /// [0, 1]; 0: none, eq. 4 as the paper has it (ActorCriticParams::actorLambda).
+  double actorLambda = 0.0;
   double dt = 0.01;     ///< control period, s (eq. 7); the task's step
   std::vector<double> uMax{1.0};          ///< action bound per dimension (eq. 1)
   std::vector<double> actorShape{1.0};    ///< diagonal of the actor's M (eq. 9)
@@ -113,6 +116,9 @@ struct AgentConfig {
     t.add("agent.alpha", &alpha, "actor learning rate (eq. 4)");
     t.add("agent.beta", &beta, "critic learning rate (eq. 5)");
     t.add("agent.lambda", &lambda, "eligibility-trace decay (eq. 6)");
+    t.add("agent.actor_lambda", &actorLambda,
+          "actor eligibility trace: decay gamma * actor_lambda per step (0: none, the paper's "
+          "eq. 4; not in the paper)");
     t.add("agent.dt", &dt, "control period in s; must equal the task's step (eq. 7)");
     t.add("agent.u_max", &uMax, "action bound u_max per action dimension, or one for all (eq. 1)");
     t.add("agent.actor_shape", &actorShape, "diagonal of the actor's shape matrix M (eq. 9)");
@@ -135,6 +141,7 @@ struct AgentConfig {
     p.alpha = alpha;
     p.beta = beta;
     p.lambda = lambda;
+    p.actorLambda = actorLambda;
     p.dt = dt;
     p.uMax = uMax;
     return p;
@@ -222,6 +229,8 @@ void placeFixedGrid(Net& net, const AgentConfig& c) {
 template <class Setup, class AG, class CG>
 AgentFor<Setup, AG, CG> makeAgent(const Setup& setup, const AgentConfig& c, std::uint64_t seed) {
   using Agent = AgentFor<Setup, AG, CG>;
+  if (!(c.actorLambda >= 0.0 && c.actorLambda <= 1.0))  // named here: the learner says actorLambda
+    throw UsageError("agent.actor_lambda must be in [0, 1], got " + std::to_string(c.actorLambda));
   auto actorNet = detail::makeNetwork<typename Agent::ActorNetwork>(c.actorShape, c, "actor");
   auto criticNet = detail::makeNetwork<typename Agent::CriticNetwork>(c.criticShape, c, "critic");
   if constexpr (std::is_same_v<AG, NoGrowth>) {

@@ -88,9 +88,6 @@ struct StandUpSetup {
   StandUpTask::Params task;
   Noise::Params noise{.sigma = 1.0, .tau = 0.1, .dt = 0.01};
   std::int64_t trajectoryEvery = 500;
-  /// Opt-in actor eligibility trace (ActorCriticParams::actorLambda; not the
-  /// paper's): 0 = eq. 4 as the paper has it.
-  double actorLambda = 0.0;
   AgentConfig agent = [] {
     AgentConfig c;  // gamma, alpha, beta, lambda, dt and the growth defaults are the paper's
     c.uMax = {std::numbers::pi / 36.0};
@@ -136,8 +133,6 @@ struct StandUpSetup {
           "success: standing on the feet alone for the last this many s");
     t.add("task.trajectory_every", &trajectoryEvery,
           "write the trajectory CSV of every Nth trial (0: none; first success and last always)");
-    t.add("agent.actor_lambda", &actorLambda,
-          "actor eligibility trace, decay gamma * actor_lambda per step (0: none, the paper's eq. 4)");
     t.add("noise.sigma", &noise.sigma, "low-pass noise: stationary sd, pre-squash units");
     t.add("noise.tau", &noise.tau, "low-pass noise: filter time constant, s");
     t.add("noise.v0", &noise.v0,
@@ -177,11 +172,6 @@ struct StandUpSetup {
   template <class Agent>
   std::optional<int> beforeTraining(Agent& a, StandUpTask& t,
                                     const std::optional<std::filesystem::path>& out) {
-    try {
-      a.setActorLambda(actorLambda);
-    } catch (const std::invalid_argument& e) {
-      throw aegsbfn::examples::UsageError(std::string("agent.actor_lambda: ") + e.what());
-    }
     if (!replay) {
       if (visualize) throw aegsbfn::examples::UsageError("--visualize needs --replay");
       if (out) {

@@ -227,7 +227,6 @@ class StandUpTask {
     }
     const HardwareStatus st = plant_->step(targets_);
     ++steps_;
-    stats_.meanAbsAction = absActionSum_ / (3.0 * double(steps_));
     Transition<State> tr;
     if (!st) {
       outcome_ = StandUpOutcome::SimFailed;
@@ -306,7 +305,11 @@ class StandUpTask {
   /// Control steps of the current trial.
   [[nodiscard]] std::int64_t steps() const noexcept { return steps_; }
   /// The current trial's diagnostics (see StandUpTrialStats).
-  [[nodiscard]] const StandUpTrialStats& trialStats() const noexcept { return stats_; }
+  [[nodiscard]] StandUpTrialStats trialStats() const noexcept {
+    StandUpTrialStats s = stats_;
+    if (steps_ > 0) s.meanAbsAction = absActionSum_ / (3.0 * double(steps_));
+    return s;
+  }
   /// The outcome class of the trial (Running until it ends).
   [[nodiscard]] StandUpClass trialClass() const noexcept {
     switch (outcome_) {

@@ -84,7 +84,8 @@ Outcome learnWithDefaults(std::uint64_t seed) {
   Setup setup;
   auto task = setup.makeTask();
   auto agent = makeAgent<Setup, Growth, Growth>(setup, setup.agent, seed);
-  REQUIRE_FALSE(setup.beforeTraining(agent, task, std::nullopt).has_value());
+  if constexpr (requires { setup.beforeTraining(agent, task, std::nullopt); })  // as the front end
+    REQUIRE_FALSE(setup.beforeTraining(agent, task, std::nullopt).has_value());
   TrainOptions options;
   options.trials = setup.run.trials;
   options.seed = seed;
