@@ -69,6 +69,37 @@ void bmDynamic(benchmark::State& bm) {
   bmEvaluate<aegsbfn::Dynamic, Scalar>(bm, RuntimeDim);
 }
 
+/// The part of evaluate that does not depend on StateDim at all: from the
+/// log-activations on (the shifted exponentials and their sum, a = e exp(shift),
+/// b = e / sum, the output W^T b), with evaluate's own kernel and Eigen
+/// expressions. Whatever fixed sizes save, they save it on the rest, so
+/// T(evaluate, Dynamic) / T(this) bounds the fixed-vs-Dynamic speed-up
+/// (docs/benchmarks.md, "Network").
+template <class Scalar>
+void bmStateDimFreePart(benchmark::State& bm) {
+  const aegsbfn::Index units = bm.range(0);
+  aegsbfn::RandomStream rng(20070101);
+  aegsbfn::VectorX<Scalar> logA(units), e(units), a(units);
+  Eigen::Matrix<Scalar, Eigen::Dynamic, kOutDim> w(units, kOutDim);  // as the network's
+  Eigen::Matrix<Scalar, kOutDim, 1> out;
+  for (aegsbfn::Index i = 0; i < units; ++i) {
+    logA(i) = Scalar(-rng.uniform(0.0, 20.0));
+    for (int j = 0; j < kOutDim; ++j) w(i, j) = Scalar(rng.uniform(-1.0, 1.0));
+  }
+  const Scalar shift = logA.maxCoeff();
+  for (auto _ : bm) {
+    benchmark::DoNotOptimize(logA.data());
+    const Scalar sum = aegsbfn::detail::shiftedExpSum(logA.data(), shift, e.data(), units);
+    a = e * aegsbfn::detail::expNonPositive(shift);
+    e *= Scalar(1) / sum;
+    out.noalias() = w.transpose() * e;
+    benchmark::DoNotOptimize(out.data());
+    benchmark::DoNotOptimize(a.data());
+    benchmark::ClobberMemory();
+  }
+  bm.SetItemsProcessed(bm.iterations());
+}
+
 #define AEGSBFN_UNITS ->Arg(8)->Arg(72)->Arg(512)->Arg(4096)
 BENCHMARK_TEMPLATE(bmFixed, 8, double) AEGSBFN_UNITS;
 BENCHMARK_TEMPLATE(bmDynamic, 8, double) AEGSBFN_UNITS;
@@ -78,6 +109,8 @@ BENCHMARK_TEMPLATE(bmFixed, 20, double) AEGSBFN_UNITS;
 BENCHMARK_TEMPLATE(bmDynamic, 20, double) AEGSBFN_UNITS;
 BENCHMARK_TEMPLATE(bmFixed, 20, float) AEGSBFN_UNITS;
 BENCHMARK_TEMPLATE(bmDynamic, 20, float) AEGSBFN_UNITS;
+BENCHMARK_TEMPLATE(bmStateDimFreePart, double) AEGSBFN_UNITS;
+BENCHMARK_TEMPLATE(bmStateDimFreePart, float) AEGSBFN_UNITS;
 
 }  // namespace
 
