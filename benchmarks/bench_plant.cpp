@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <exception>
 #include <random>
+#include <utility>
 
 #include "aegsbfn/simbody/humanoid_plant.hpp"
 #include "aegsbfn/simbody/sagittal_humanoid.hpp"
@@ -60,6 +61,7 @@ struct Variant {
   PlantIntegrator integ = PlantIntegrator::SemiExplicitEuler2;
   double acc = 3e-2, vt = 0.03, armature = 2.5e-3, stiffness = 1e6;
   bool ramp = true;
+  double dissipation = 1.0, friction = 0.8;
 };
 
 SagittalHumanoidOptions sagittalOptions(const Variant& v) {
@@ -71,6 +73,8 @@ SagittalHumanoidOptions sagittalOptions(const Variant& v) {
   o.plant.contact.stiffness = v.stiffness;
   o.plant.armature = v.armature;
   o.plant.rampTargets = v.ramp;
+  o.plant.contact.dissipation = v.dissipation;
+  o.plant.contact.friction = v.friction;
   return o;
 }
 
@@ -105,6 +109,9 @@ int main(int argc, char** argv) try {
       {"vt 0.05", PlantIntegrator::SemiExplicitEuler2, 3e-2, 0.05},
       {"contact k 3e5", PlantIntegrator::SemiExplicitEuler2, 3e-2, 0.03, 2.5e-3, 3e5},
       {"RK-Merson 1e-3", rkm, 1e-3},
+      {"contact dissipation 3", PlantIntegrator::SemiExplicitEuler2, 3e-2, 0.03, 2.5e-3, 1e6, true, 3.0},
+      {"contact dissipation 10", PlantIntegrator::SemiExplicitEuler2, 3e-2, 0.03, 2.5e-3, 1e6, true, 10.0},
+      {"friction 0 (diagnosis only)", PlantIntegrator::SemiExplicitEuler2, 3e-2, 0.03, 2.5e-3, 1e6, true, 1.0, 0.0},
   };
   for (const Variant& v : variants) {
     SagittalHumanoid plant(model, sagittalOptions(v));
@@ -131,31 +138,36 @@ int main(int argc, char** argv) try {
     }));
   }
 
-  // ---- accuracy: default vs a 1e-5 RK-Merson reference (push and stand-up)
+  // ---- accuracy: candidates vs a 1e-5 RK-Merson reference (push and stand-up)
   {
-    SagittalHumanoid fast(model, sagittalOptions(Variant{"default"}));
+    const Variant candidates[] = {
+        {"SE-Euler2 3e-2 (default)"},
+        {"SE-Euler2 5e-2", PlantIntegrator::SemiExplicitEuler2, 5e-2},
+    };
     SagittalHumanoid ref(model, sagittalOptions(Variant{"reference", rkm, 1e-5}));
-    for (int scenario = 0; scenario < 2; ++scenario) {
-      Eigen::Vector2d endHip[2];
-      double endPitch[2];
-      SagittalHumanoid* plants[2] = {&fast, &ref};
-      for (int i = 0; i < 2; ++i) {
-        SagittalHumanoid& p = *plants[i];
-        (void)p.reset();
-        const Eigen::Vector3d seated = p.sagittalOptions().initialAngles;
-        for (int k = 0; k < 500; ++k) {
-          if (scenario == 0 && k == 100) p.setPush(0, Eigen::Vector3d(0, 0, 0.2125), Eigen::Vector3d(30, 0, 0));
-          if (scenario == 0 && k == 130) p.clearPush();
-          (void)p.setTargets(scenario == 0 ? seated : standUpTarget(k, seated));
-          (void)p.advance();
-        }
-        const SagittalObservation o = p.observe();
-        endHip[i] = o.hip;
-        endPitch[i] = o.trunkPitch;
+    // End hip (x, z) and trunk pitch after 5 s of scenario 0 (push) or 1 (stand-up).
+    const auto run = [&](SagittalHumanoid& p, int scenario) {
+      (void)p.reset();
+      const Eigen::Vector3d seated = p.sagittalOptions().initialAngles;
+      for (int k = 0; k < 500; ++k) {
+        if (scenario == 0 && k == 100) p.setPush(0, Eigen::Vector3d(0, 0, 0.2125), Eigen::Vector3d(30, 0, 0));
+        if (scenario == 0 && k == 130) p.clearPush();
+        (void)p.setTargets(scenario == 0 ? seated : standUpTarget(k, seated));
+        (void)p.advance();
       }
-      std::printf("accuracy %-10s SE-Euler2 3e-2 vs RKM 1e-5: end hip %.4f,%.4f vs %.4f,%.4f m (|d| %.2e m), pitch %.4f vs %.4f rad\n",
-                  scenario == 0 ? "push" : "stand-up", endHip[0].x(), endHip[0].y(), endHip[1].x(),
-                  endHip[1].y(), (endHip[0] - endHip[1]).norm(), endPitch[0], endPitch[1]);
+      const SagittalObservation o = p.observe();
+      return std::pair<Eigen::Vector2d, double>(o.hip, o.trunkPitch);
+    };
+    const std::pair<Eigen::Vector2d, double> refEnd[2] = {run(ref, 0), run(ref, 1)};
+    for (const Variant& v : candidates) {
+      SagittalHumanoid p(model, sagittalOptions(v));
+      for (int scenario = 0; scenario < 2; ++scenario) {
+        const auto [hip, pitch] = run(p, scenario);
+        const auto& [rhip, rpitch] = refEnd[scenario];
+        std::printf("accuracy %-9s %-22s vs RKM 1e-5: end hip %.4f,%.4f vs %.4f,%.4f m (|d| %.2e m), pitch %.4f vs %.4f rad\n",
+                    scenario == 0 ? "push" : "stand-up", v.name, hip.x(), hip.y(), rhip.x(), rhip.y(),
+                    (hip - rhip).norm(), pitch, rpitch);
+      }
     }
   }
 

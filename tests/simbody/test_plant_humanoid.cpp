@@ -180,4 +180,8 @@ TEST_CASE("HumanoidPlant: bad models fail with the link or joint named", "[simbo
   rotor.plant.armature = -1e-3;
   CHECK_THROWS_WITH(HumanoidPlant(hoap1(), rotor),
                     "PlantCore: armature must be finite and >= 0, got -0.001");
+  HumanoidPlantOptions loose;
+  loose.plant.accuracy = 1.0;  // Simbody would abort the process on this
+  CHECK_THROWS_WITH(HumanoidPlant(hoap1(), loose),
+                    "PlantCore: accuracy must be in (0, 1), got 1");
 }

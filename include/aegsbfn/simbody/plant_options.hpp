@@ -112,7 +112,7 @@ struct NamedServoGains {
 struct PlantOptions {
   double controlStep = 0.01;  ///< s between read/write instants
   PlantIntegrator integrator = PlantIntegrator::SemiExplicitEuler2;
-  double accuracy = 1e-2;      ///< integrator relative accuracy
+  double accuracy = 1e-2;      ///< integrator relative accuracy, in (0, 1)
   double gravity = 9.80665;    ///< m / s^2, along -z
   double settleTime = 1.0;     ///< s of constant targets before the saved reset state
   ContactParameters contact;
@@ -147,7 +147,8 @@ struct PlantOptions {
   void validate(std::string_view where) const {
     ProblemList p{std::string(where)};
     p.requirePositive("controlStep", controlStep);
-    p.requirePositive("accuracy", accuracy);
+    if (!(accuracy > 0.0 && accuracy < 1.0))  // Simbody aborts outside (0, 1)
+      p.add("accuracy must be in (0, 1), got ", accuracy);
     if (!(gravity >= 0.0 && std::isfinite(gravity)))
       p.add("gravity must be finite and >= 0, got ", gravity);
     if (!(settleTime >= 0.0 && std::isfinite(settleTime)))
