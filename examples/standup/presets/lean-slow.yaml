@@ -2,8 +2,9 @@
 #
 # The first setting with which the learner stood up and kept its balance on
 # this model, on 3 of 20 seeds within 3000 trials (seeds 0, 1, 11: first
-# successes at trials 2824, 2184, 2444); A-GSBFN 0 of 3 seeds. Per seed and
-# the A-GSBFN comparison: docs/reproducing.md, "Third session". The paper's learner and parameters (gamma 0.9, alpha
+# successes at trials 2824, 2184, 2444); A-GSBFN 0 of 20 seeds, with about
+# twice the actor units (251 vs 128 on average). Per seed and the A-GSBFN
+# comparison: docs/reproducing.md, "Third session" and "Fourth session". The paper's learner and parameters (gamma 0.9, alpha
 # 0.1, beta 0.02, lambda 0.6, the paper's growth parameters) with four
 # changes, none of them the paper's:
 # - a leaned seated start: hip -2.0 rad, knee 110 deg, ankle -0.44 rad (the
