@@ -1,6 +1,6 @@
 // aegsbfn-standup-runs: repetitions of the stand-up experiment on one
 // machine. Runs aegsbfn-standup (from the same folder as this program) once
-// per (method, seed), at most --jobs at a time, each into
+// per (seed, method), at most --jobs at a time, each into
 // OUT/<method>/seed-NNN (the layout aegsbfn-aggregate and aegsbfn-plot read,
 // and the one examples/standup/slurm_array.sh produces on a cluster). A run
 // whose folder already holds summary.json is skipped, so a stopped sweep is
@@ -62,7 +62,7 @@ std::string seedFolder(unsigned seed) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("Runs aegsbfn-standup once per (method, seed) in parallel, one folder each.",
+  CLI::App app("Runs aegsbfn-standup once per (seed, method) in parallel, one folder each.",
                "aegsbfn-standup-runs");
   std::string seedsText = "0-19", methodsText = "ae,a", out = "runs/standup";
   int jobs = 2;
@@ -99,9 +99,12 @@ int main(int argc, char** argv) {
     unsigned seed;
     fs::path dir;
   };
+  // Seed-major order (ae 0, a 0, ae 1, a 1, ...): a sweep stopped early
+  // leaves the same seeds done for every method, and the heavier method's
+  // runs are spread over the sweep instead of all coming last.
   std::vector<Run> pending;
-  for (const auto& m : methods)
-    for (unsigned s : seeds) {
+  for (unsigned s : seeds)
+    for (const auto& m : methods) {
       const fs::path dir = fs::path(out) / m / seedFolder(s);
       if (fs::exists(dir / "summary.json")) {
         std::cout << "skip " << dir.string() << " (done)\n";

@@ -18,6 +18,7 @@ if(TARGET aegsbfn::simbody)
                    LIBS aegsbfn_examples_common aegsbfn::simbody LABELS unit simbody)
   target_include_directories(test_standup PRIVATE ${PROJECT_SOURCE_DIR}/examples)
   target_compile_definitions(test_standup PRIVATE
-    AEGSBFN_STANDUP_EXE="$<TARGET_FILE:aegsbfn-standup>")
-  add_dependencies(test_standup aegsbfn-standup)
+    AEGSBFN_STANDUP_EXE="$<TARGET_FILE:aegsbfn-standup>"
+    AEGSBFN_STANDUP_RUNS_EXE="$<TARGET_FILE:aegsbfn-standup-runs>")
+  add_dependencies(test_standup aegsbfn-standup aegsbfn-standup-runs)
 endif()

@@ -542,3 +542,43 @@ TEST_CASE("aegsbfn-standup: a short run writes every output; --resume continues 
   fs::remove_all(a);
   fs::remove_all(b);
 }
+
+TEST_CASE("aegsbfn-standup-runs: one folder per (seed, method), seed-major; a rerun skips them",
+          "[standup][program]") {
+  const fs::path out = freshDir("runs"), log = out.string() + ".stdout";
+  const auto sweep = [&](const std::string& flags) {
+    const std::string cmd = std::string(AEGSBFN_STANDUP_RUNS_EXE) + " " + flags + " --out " +
+                            out.string() + " -- --trials 2 --eval 0 >" + log.string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  REQUIRE(sweep("--seeds 0-1 --methods ae,a --jobs 1") == 0);
+  std::vector<std::string> started;
+  for (const std::string& l : lines(log))
+    if (l.rfind("start ", 0) == 0) started.push_back(l.substr(6, l.find(" (log") - 6));
+  const std::vector<std::string> expected{(out / "ae/seed-000").string(), (out / "a/seed-000").string(),
+                                          (out / "ae/seed-001").string(), (out / "a/seed-001").string()};
+  CHECK(started == expected);
+  for (const char* method : {"ae", "a"})
+    for (int seed : {0, 1}) {
+      const fs::path dir = out / method / (seed == 0 ? "seed-000" : "seed-001");
+      INFO(dir.string());
+      REQUIRE(fs::exists(dir / "summary.json"));
+      const YAML::Node summary = YAML::LoadFile((dir / "summary.json").string());  // JSON is YAML
+      CHECK(summary["growth"].as<std::string>() == std::string(method));
+      CHECK(summary["seed"].as<int>() == seed);
+      CHECK(summary["trials"].as<int>() == 2);
+    }
+  // Run again: every folder is complete, so nothing starts.
+  REQUIRE(sweep("--seeds 0-1 --methods ae,a --jobs 2") == 0);
+  int skipped = 0;
+  for (const std::string& l : lines(log)) {
+    CHECK(l.rfind("start ", 0) != 0);
+    skipped += l.rfind("skip ", 0) == 0;
+  }
+  CHECK(skipped == 4);
+  CHECK(sweep("--seeds 0-1 --methods ae,bogus") == 2);
+  CHECK(lines(log).at(0) == "aegsbfn-standup-runs: --methods: expected ae, a or none, got 'bogus'");
+  fs::remove_all(out);
+  fs::remove(log);
+}
