@@ -62,6 +62,7 @@ struct Variant {
   double acc = 3e-2, vt = 0.03, armature = 2.5e-3, stiffness = 1e6;
   bool ramp = true;
   double dissipation = 1.0, friction = 0.8;
+  double effortScale = 1.0;
 };
 
 SagittalHumanoidOptions sagittalOptions(const Variant& v) {
@@ -75,6 +76,7 @@ SagittalHumanoidOptions sagittalOptions(const Variant& v) {
   o.plant.rampTargets = v.ramp;
   o.plant.contact.dissipation = v.dissipation;
   o.plant.contact.friction = v.friction;
+  o.plant.effortScale = v.effortScale;
   return o;
 }
 
@@ -112,6 +114,7 @@ int main(int argc, char** argv) try {
       {"contact dissipation 3", PlantIntegrator::SemiExplicitEuler2, 3e-2, 0.03, 2.5e-3, 1e6, true, 3.0},
       {"contact dissipation 10", PlantIntegrator::SemiExplicitEuler2, 3e-2, 0.03, 2.5e-3, 1e6, true, 10.0},
       {"friction 0 (diagnosis only)", PlantIntegrator::SemiExplicitEuler2, 3e-2, 0.03, 2.5e-3, 1e6, true, 1.0, 0.0},
+      {"effort limits x10 (diagnosis only)", PlantIntegrator::SemiExplicitEuler2, 3e-2, 0.03, 2.5e-3, 1e6, true, 1.0, 0.8, 10.0},
   };
   for (const Variant& v : variants) {
     SagittalHumanoid plant(model, sagittalOptions(v));
