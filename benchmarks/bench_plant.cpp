@@ -55,7 +55,8 @@ void print(const char* name, const Result& r) {
               name, r.rtf, r.steps, r.realizations, r.base[0], r.base[2], r.base[4]);
 }
 
-/// The plant's defaults (SagittalHumanoidOptions) with one lever changed.
+/// The plant's defaults (SagittalHumanoidOptions) with one lever changed;
+/// each row names only the levers it changes (designated initializers).
 struct Variant {
   const char* name;
   PlantIntegrator integ = PlantIntegrator::SemiExplicitEuler2;
@@ -103,18 +104,18 @@ int main(int argc, char** argv) try {
   const PlantIntegrator rkm = PlantIntegrator::RungeKuttaMerson;
   const Variant variants[] = {
       {"default: SE-Euler2 3e-2, armature 2.5e-3, ramp"},
-      {"no target ramp", PlantIntegrator::SemiExplicitEuler2, 3e-2, 0.03, 2.5e-3, 1e6, false},
-      {"armature 0 (no rotor inertia)", PlantIntegrator::SemiExplicitEuler2, 3e-2, 0.03, 0.0},
-      {"before: 1e-2, no armature, no ramp", PlantIntegrator::SemiExplicitEuler2, 1e-2, 0.03, 0.0, 1e6, false},
-      {"accuracy 1e-2", PlantIntegrator::SemiExplicitEuler2, 1e-2},
-      {"accuracy 5e-2", PlantIntegrator::SemiExplicitEuler2, 5e-2},
-      {"vt 0.05", PlantIntegrator::SemiExplicitEuler2, 3e-2, 0.05},
-      {"contact k 3e5", PlantIntegrator::SemiExplicitEuler2, 3e-2, 0.03, 2.5e-3, 3e5},
-      {"RK-Merson 1e-3", rkm, 1e-3},
-      {"contact dissipation 3", PlantIntegrator::SemiExplicitEuler2, 3e-2, 0.03, 2.5e-3, 1e6, true, 3.0},
-      {"contact dissipation 10", PlantIntegrator::SemiExplicitEuler2, 3e-2, 0.03, 2.5e-3, 1e6, true, 10.0},
-      {"friction 0 (diagnosis only)", PlantIntegrator::SemiExplicitEuler2, 3e-2, 0.03, 2.5e-3, 1e6, true, 1.0, 0.0},
-      {"effort limits x10 (diagnosis only)", PlantIntegrator::SemiExplicitEuler2, 3e-2, 0.03, 2.5e-3, 1e6, true, 1.0, 0.8, 10.0},
+      {.name = "no target ramp", .ramp = false},
+      {.name = "armature 0 (no rotor inertia)", .armature = 0.0},
+      {.name = "before: 1e-2, no armature, no ramp", .acc = 1e-2, .armature = 0.0, .ramp = false},
+      {.name = "accuracy 1e-2", .acc = 1e-2},
+      {.name = "accuracy 5e-2", .acc = 5e-2},
+      {.name = "vt 0.05", .vt = 0.05},
+      {.name = "contact k 3e5", .stiffness = 3e5},
+      {.name = "RK-Merson 1e-3", .integ = rkm, .acc = 1e-3},
+      {.name = "contact dissipation 3", .dissipation = 3.0},
+      {.name = "contact dissipation 10", .dissipation = 10.0},
+      {.name = "friction 0 (diagnosis only)", .friction = 0.0},
+      {.name = "effort limits x10 (diagnosis only)", .effortScale = 10.0},
   };
   for (const Variant& v : variants) {
     SagittalHumanoid plant(model, sagittalOptions(v));
@@ -145,9 +146,9 @@ int main(int argc, char** argv) try {
   {
     const Variant candidates[] = {
         {"SE-Euler2 3e-2 (default)"},
-        {"SE-Euler2 5e-2", PlantIntegrator::SemiExplicitEuler2, 5e-2},
+        {.name = "SE-Euler2 5e-2", .acc = 5e-2},
     };
-    SagittalHumanoid ref(model, sagittalOptions(Variant{"reference", rkm, 1e-5}));
+    SagittalHumanoid ref(model, sagittalOptions(Variant{.name = "reference", .integ = rkm, .acc = 1e-5}));
     // End hip (x, z) and trunk pitch after 5 s of scenario 0 (push) or 1 (stand-up).
     const auto run = [&](SagittalHumanoid& p, int scenario) {
       (void)p.reset();

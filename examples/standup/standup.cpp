@@ -233,7 +233,7 @@ struct StandUpSetup {
   }
 
   void writeTrialRow(std::uint64_t trial, const StandUpTask& t, double weightMax) {
-    const aegsbfn::examples::StandUpTrialStats& d = t.trialStats();
+    const aegsbfn::examples::StandUpTrialStats d = t.trialStats();  // by value: derived per call
     const double dt = task.dt;
     auto seconds = [dt](std::int64_t steps) { return double(steps) * dt; };
     char buf[512];

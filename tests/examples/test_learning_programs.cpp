@@ -283,8 +283,8 @@ TEST_CASE("aegsbfn-pendulum: a short run writes every output; same seed, same ro
 
 TEST_CASE("aegsbfn-pendulum: --resume from a checkpoint repeats the uninterrupted run",
           "[programs][cli]") {
-  // The actor trace (agent.actor_lambda, set by the program's hook after the
-  // checkpoint is loaded) must carry over: the resumed trials and the greedy
+  // The actor trace (agent.actor_lambda, one of the learner's parameters that
+  // AgentConfig builds from the config) must carry over: the resumed trials and the greedy
   // evaluation equal those of the run that was not interrupted.
   const std::string exe = AEGSBFN_PENDULUM_EXE;
   const fs::path a = freshDir("resumeA");
