@@ -40,6 +40,7 @@ class ParameterTable {
     Target target;
     std::string help;
     std::vector<std::string> choices;  ///< allowed words for a string (empty: any)
+    bool emptyAllowed = false;         ///< a list that may be empty ([] means "unset")
   };
 
   /// Registers a parameter. @param name "key" or "section.key".
@@ -47,6 +48,13 @@ class ParameterTable {
            std::vector<std::string> choices = {}) {
     if (find(name) != nullptr) throw std::logic_error("ParameterTable: duplicate name " + name);
     entries_.push_back(Entry{std::move(name), target, std::move(help), std::move(choices)});
+  }
+
+  /// Registers a list parameter that may be empty (`[]`), for lists whose
+  /// empty value means "derived elsewhere" (say so in help).
+  void addOptionalList(std::string name, std::vector<double>* target, std::string help) {
+    add(std::move(name), target, std::move(help));
+    entries_.back().emptyAllowed = true;
   }
 
   [[nodiscard]] const std::vector<Entry>& entries() const noexcept { return entries_; }
@@ -215,8 +223,10 @@ class ParameterTable {
             for (const auto& c : e.choices) list += (list.empty() ? "" : ", ") + c;
             return "expected one of " + list + ", got " + got;
           } else {
-            if (!value.IsSequence() || value.size() == 0)
-              return "expected a non-empty list of numbers, got " + got;
+            if (!value.IsSequence() || (value.size() == 0 && !e.emptyAllowed))
+              return std::string(e.emptyAllowed ? "expected a list of numbers, got "
+                                                : "expected a non-empty list of numbers, got ") +
+                     got;
             for (std::size_t k = 0; k < value.size(); ++k)
               if (!parseDouble(value[k], d))
                 return "entry " + std::to_string(k) + ": expected a finite number";

@@ -131,6 +131,14 @@ struct StandUpSetup {
     t.add("task.success_tolerance", &task.successTolerance, "success: |y - l_stand| at the end, m");
     t.add("task.balance_seconds", &task.balanceSeconds,
           "success: standing on the feet alone for the last this many s");
+    t.add("task.servo_kp", &task.servoKp,
+          "servo stiffness of the lumped hip, knee and ankle pitch pairs, N m/rad");
+    t.add("task.servo_kd", &task.servoKd,
+          "servo damping (velocity-loop gain) of the same pairs, N m s/rad");
+    t.addOptionalList("task.target_lower", &task.targetLower,
+          "lowest servo targets (hip, knee, ankle), rad; empty: the joint limits");
+    t.addOptionalList("task.target_upper", &task.targetUpper,
+          "highest servo targets (hip, knee, ankle), rad; empty: the joint limits");
     t.add("task.trajectory_every", &trajectoryEvery,
           "write the trajectory CSV of every Nth trial (0: none; first success and last always)");
     t.add("noise.sigma", &noise.sigma, "low-pass noise: stationary sd, pre-squash units");

@@ -7,7 +7,8 @@
 // and the chest IMU's pitch (forward lean > 0). Action (3-D, rad): the change
 // of the hip, knee and ankle servo targets in one control step, both legs
 // together; clipped to |u_j| <= uMax (pi/36, the paper's u_max), and the
-// targets clamped to the joint limits (both counted).
+// targets clamped to the target range, by default the joint limits (both
+// counted).
 //
 // Reward (a reading of the garbled eq. 16, see docs/standup.md):
 //   r(t) = stepBonus - heightWeight * (lStand - y) / (lStand - lDown)
@@ -144,6 +145,17 @@ struct StandUpParams {
   double maxBackwardPitch = 0.8;  ///< rad; trunk pitch below minus it is a fall
   double successTolerance = 0.02; ///< m, |y - lStand| at the end
   double balanceSeconds = 2.0;    ///< s standing on the feet alone before the end
+  /// Servo gains of the lumped leg pairs (hip, knee, ankle pitch): kp in
+  /// N m/rad, kd in N m s/rad. The defaults are the plant's
+  /// (SagittalHumanoidOptions::defaultPlantOptions, SIMBODY-NOTES.md).
+  std::vector<double> servoKp{40.0, 40.0, 30.0};
+  std::vector<double> servoKd{1.0, 1.0, 0.5};
+  /// Range of the servo targets (hip, knee, ankle pitch), rad: after adding
+  /// u the targets are clamped to it. Empty (default): the joint limits.
+  /// Narrower ranges, e.g. no hip or knee target past straight, are a
+  /// variant (docs/reproducing.md); each must lie within the joint limits.
+  std::vector<double> targetLower;
+  std::vector<double> targetUpper;
 
   /// Throws std::invalid_argument listing every problem.
   void validate() const {
@@ -169,6 +181,19 @@ struct StandUpParams {
     p.requirePositive("max_forward_pitch", maxForwardPitch);
     p.requirePositive("max_backward_pitch", maxBackwardPitch);
     p.requirePositive("success_tolerance", successTolerance);
+    if (servoKp.size() != 3) p.add("servo_kp must hold 3 gains (hip, knee, ankle), got ", servoKp.size());
+    if (servoKd.size() != 3) p.add("servo_kd must hold 3 gains (hip, knee, ankle), got ", servoKd.size());
+    for (double k : servoKp)
+      if (!(k >= 0.0 && std::isfinite(k))) p.add("servo_kp must be finite and >= 0, got ", k);
+    for (double k : servoKd)
+      if (!(k > 0.0 && std::isfinite(k))) p.add("servo_kd must be finite and > 0, got ", k);
+    for (const auto* r : {&targetLower, &targetUpper})
+      if (!r->empty() && r->size() != 3)
+        p.add(r == &targetLower ? "target_lower" : "target_upper",
+              " must be empty (the joint limits) or hold 3 angles (hip, knee, ankle), got ", r->size());
+    for (const auto* r : {&targetLower, &targetUpper})
+      for (double a : *r)
+        if (!std::isfinite(a)) p.add(r == &targetLower ? "target_lower" : "target_upper", " must be finite, got ", a);
     if (!(balanceSeconds >= 0.0 && balanceSeconds <= trialSeconds))
       p.add("balance_seconds must be in [0, trial_seconds = ", trialSeconds, "], got ",
             balanceSeconds);
@@ -192,16 +217,20 @@ class StandUpTask {
                                       params_.startAngles[2]);
     o.initialHipX = params_.startHipX;
     o.initialTrunkPitch = params_.startTrunkPitch;
+    o.plant.gains.clear();
+    for (std::size_t j = 0; j < 3; ++j)
+      o.plant.gains.push_back({o.model.joints[j], {params_.servoKp[j], params_.servoKd[j]}});
     plant_ = std::make_unique<SagittalHumanoid>(readUrdf(params_.robotUrdf), std::move(o));
     const Eigen::VectorXd& lo = plant_->lowerLimits();
     const Eigen::VectorXd& hi = plant_->upperLimits();
     lower_ = lo.head<3>();
     upper_ = hi.head<3>();
+    narrowTargetRange(lo.head<3>(), hi.head<3>());
     for (Index j = 0; j < 3; ++j)
       if (!(params_.startAngles[std::size_t(j)] >= lower_[j] &&
             params_.startAngles[std::size_t(j)] <= upper_[j]))
         throwInvalidArgument("StandUpTask", "start_angles[", j, "] = ",
-                             params_.startAngles[std::size_t(j)], " rad is outside the joint's range [",
+                             params_.startAngles[std::size_t(j)], " rad is outside the target range [",
                              lower_[j], ", ", upper_[j], "]");
     maxSteps_ = static_cast<std::int64_t>(std::llround(params_.trialSeconds / params_.dt));
     balanceSteps_ = static_cast<std::int64_t>(std::llround(params_.balanceSeconds / params_.dt));
@@ -324,17 +353,36 @@ class StandUpTask {
   }
   /// Consecutive steps, up to now, standing on the feet alone.
   [[nodiscard]] std::int64_t standingSteps() const noexcept { return standingSteps_; }
-  /// Action components clipped to +-uMax / targets clamped to a joint limit,
-  /// since construction.
+  /// Action components clipped to +-uMax / targets clamped to the target
+  /// range, since construction.
   [[nodiscard]] std::uint64_t actionClips() const noexcept { return actionClips_; }
   [[nodiscard]] std::uint64_t targetClamps() const noexcept { return targetClamps_; }
-  [[nodiscard]] const Eigen::Vector3d& lowerLimits() const noexcept { return lower_; }
-  [[nodiscard]] const Eigen::Vector3d& upperLimits() const noexcept { return upper_; }
+  /// The target range: the joint limits unless target_lower / target_upper
+  /// narrow it.
+  [[nodiscard]] const Eigen::Vector3d& targetLower() const noexcept { return lower_; }
+  [[nodiscard]] const Eigen::Vector3d& targetUpper() const noexcept { return upper_; }
 
  private:
   static Params validated(Params p) {
     p.validate();
     return p;
+  }
+
+  /// Applies target_lower / target_upper within the joint limits [lo, hi].
+  void narrowTargetRange(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    ProblemList p("StandUpTask");
+    const char* joint[3] = {"hip", "knee", "ankle"};
+    for (std::size_t j = 0; j < 3; ++j) {
+      const Index i = Index(j);
+      if (!params_.targetLower.empty()) lower_[i] = params_.targetLower[j];
+      if (!params_.targetUpper.empty()) upper_[i] = params_.targetUpper[j];
+      if (lower_[i] < lo[i] || upper_[i] > hi[i])
+        p.add("the ", joint[j], " target range [", lower_[i], ", ", upper_[i],
+              "] must lie within the joint limits [", lo[i], ", ", hi[i], "]");
+      if (!(lower_[i] < upper_[i]))
+        p.add("the ", joint[j], " target range [", lower_[i], ", ", upper_[i], "] is empty");
+    }
+    p.throwIfAny();
   }
 
   void restart() {

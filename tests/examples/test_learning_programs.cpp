@@ -210,6 +210,36 @@ TEST_CASE("ParameterTable: unknown keys and bad values name the key, file and li
   fs::remove(f);
 }
 
+TEST_CASE("ParameterTable: only an optional list may be empty, and [] round-trips",
+          "[programs][config]") {
+  std::vector<double> shape{1.0}, range{0.5, 1.5};
+  ParameterTable t;
+  t.add("agent.shape", &shape, "shape");
+  t.addOptionalList("task.range", &range, "range; empty: the model's");
+  const fs::path f = freshDir("optional.yaml");
+  { std::ofstream(f) << "agent:\n  shape: []\ntask:\n  range: []\n"; }
+  try {
+    t.load(f.string());
+    FAIL("no error");
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    CHECK_THAT(m, Catch::Contains(":2: agent.shape: expected a non-empty list of numbers, got a list"));
+    CHECK_THAT(m, !Catch::Contains("task.range"));
+  }
+  CHECK(range.size() == 2);  // nothing assigned from an invalid file
+  { std::ofstream(f) << "task:\n  range: []\n"; }
+  t.load(f.string());
+  CHECK(range.empty());
+  { std::ofstream(f) << t.toYaml(); }  // the written config reads back the same
+  range = {7.0};
+  t.load(f.string());
+  CHECK(range.empty());
+  CHECK(shape == std::vector<double>{1.0});
+  { std::ofstream(f) << "task:\n  range: 3\n"; }
+  CHECK_THROWS_WITH(t.load(f.string()), Catch::Contains("task.range: expected a list of numbers, got '3'"));
+  fs::remove(f);
+}
+
 #ifdef AEGSBFN_PENDULUM_EXE
 TEST_CASE("aegsbfn-pendulum: bad flags and configs exit non-zero and create no --out",
           "[programs][cli]") {

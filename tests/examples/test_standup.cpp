@@ -122,7 +122,7 @@ TEST_CASE("StandUpTask: actions are clipped to u_max and targets to the joint li
   const std::uint64_t clamps = task.targetClamps();
   for (int k = 0; k < 10 && task.outcome() == StandUpOutcome::Running; ++k)
     task.step(StandUpTask::Action(-uMax, 0.0, 0.0));
-  CHECK(task.targets()[0] == task.lowerLimits()[0]);
+  CHECK(task.targets()[0] == task.targetLower()[0]);
   CHECK(task.targetClamps() > clamps);
 }
 
@@ -297,7 +297,7 @@ TEST_CASE("StandUpTask: the scripted stand-up followed by a deep bow falls forwa
     const double t = 0.01 * double(task.steps() + 1);
     // Stands up (3 s), holds 1 s, then bends the hip to its flexion limit at u_max per step.
     const Eigen::Vector3d target =
-        t < 4.0 ? scriptedStandUp(t, seated) : Eigen::Vector3d(task.lowerLimits()[0], 0.0, 0.0);
+        t < 4.0 ? scriptedStandUp(t, seated) : Eigen::Vector3d(task.targetLower()[0], 0.0, 0.0);
     tr = task.step(StandUpTask::Action(target - task.targets()));
   }
   INFO("ended after " << task.steps() << " steps, pitch " << task.observation().trunkPitch);
@@ -423,6 +423,56 @@ TEST_CASE("ValueScaledLowPassNoise: off, it is LowPassNoise; on, it shrinks with
   }
 }
 
+TEST_CASE("StandUpTask: the target range is the joint limits unless narrowed", "[standup]") {
+  StandUpTask& seated = seatedTask();
+  CHECK(seated.targetLower() == seated.plant().lowerLimits().head<3>());
+  CHECK(seated.targetUpper() == seated.plant().upperLimits().head<3>());
+
+  // Standing, with no hip or ankle target past straight: pushing them
+  // further clamps at 0 and counts the clamps; the knee keeps its limits.
+  StandUpParams p;
+  p.startAngles = {0.0, 0.0, -0.04};
+  p.startHipX = 0.05;
+  p.targetUpper = {0.0, 2.094395, 0.0};
+  StandUpTask task(p);
+  RandomStream rng(1);
+  task.reset(rng);
+  CHECK(task.targetUpper() == Eigen::Vector3d(0.0, 2.094395, 0.0));
+  CHECK(task.targetLower() == task.plant().lowerLimits().head<3>());
+  const double uMax = std::numbers::pi / 36;
+  task.step(StandUpTask::Action(uMax, 0.01, uMax));
+  CHECK(task.targets()[0] == 0.0);
+  CHECK(task.targets()[1] == Approx(0.01).epsilon(1e-15));
+  CHECK(task.targets()[2] == 0.0);
+  CHECK(task.targetClamps() == 2);
+}
+
+TEST_CASE("StandUpTask: stiffer servos sag less under the body's weight", "[standup]") {
+  // Standing still on constant targets (as in "standing still ... succeeds"),
+  // each joint gives way under gravity by about torque / kp.
+  const auto sagAfterOneSecond = [](double kp, double kd) {
+    StandUpParams p;
+    p.startAngles = {0.0, 0.0, -0.04};
+    p.startHipX = 0.05;
+    if (kp > 0.0) {
+      p.servoKp = {kp, kp, kp};
+      p.servoKd = {kd, kd, kd};
+    }
+    StandUpTask task(p);
+    RandomStream rng(1);
+    task.reset(rng);
+    for (int k = 0; k < 100; ++k) task.step(StandUpTask::Action::Zero());
+    REQUIRE(task.outcome() == StandUpOutcome::Running);
+    return Eigen::Vector3d(task.state()[0] - task.targets()[0], task.state()[2] - task.targets()[1],
+                           task.state()[4] - task.targets()[2]);
+  };
+  const Eigen::Vector3d soft = sagAfterOneSecond(0.0, 0.0);  // the defaults, kp 40 / 40 / 30
+  const Eigen::Vector3d stiff = sagAfterOneSecond(100.0, 1.0);
+  INFO("sag (rad) with the default gains " << soft.transpose() << ", with kp 100 " << stiff.transpose());
+  CHECK(std::abs(soft[1]) > 0.005);  // the knee visibly gives way ...
+  for (Index j = 0; j < 3; ++j) CHECK(std::abs(stiff[j]) < 0.6 * std::abs(soft[j]));  // ... less when stiffer
+}
+
 TEST_CASE("StandUpTask: bad parameters are listed in one message", "[standup]") {
   StandUpParams p;
   p.startAngles = {0.0, 1.0};
@@ -439,6 +489,37 @@ TEST_CASE("StandUpTask: bad parameters are listed in one message", "[standup]") 
     CHECK(m.find("balance_seconds must be in [0, trial_seconds") != std::string::npos);
     CHECK(m.find("step_bonus must be finite") != std::string::npos);
   }
+
+  StandUpParams g;
+  g.servoKp = {40.0, 40.0};
+  g.servoKd = {1.0, 0.0, 1.0};
+  g.targetLower = {0.0};
+  try {
+    StandUpTask t(g);
+    FAIL("no exception");
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    CHECK(m.find("servo_kp must hold 3 gains") != std::string::npos);
+    CHECK(m.find("servo_kd must be finite and > 0, got 0") != std::string::npos);
+    CHECK(m.find("target_lower must be empty (the joint limits) or hold 3 angles") != std::string::npos);
+  }
+
+  // Ranges are checked against the joint limits once the model is read.
+  StandUpParams r;
+  r.targetUpper = {0.0, 2.5, 0.0};    // the knee's limit is 2.094
+  r.targetLower = {-2.0, 0.0, 0.5};   // the ankle's range would be [0.5, 0]
+  try {
+    StandUpTask t(r);
+    FAIL("no exception");
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    CHECK(m.find("the knee target range [0, 2.5] must lie within the joint limits") != std::string::npos);
+    CHECK(m.find("the ankle target range [0.5, 0] is empty") != std::string::npos);
+  }
+  StandUpParams s;
+  s.targetUpper = {-1.8, 2.094395, 0.0};  // the seated start has the hip at -pi/2
+  CHECK_THROWS_WITH(StandUpTask(s), Catch::Contains("start_angles[0] = ") &&
+                                        Catch::Contains("is outside the target range"));
 }
 
 TEST_CASE("aegsbfn-standup: the shipped presets load and run", "[standup][program]") {
