@@ -473,6 +473,34 @@ TEST_CASE("StandUpTask: stiffer servos sag less under the body's weight", "[stan
   for (Index j = 0; j < 3; ++j) CHECK(std::abs(stiff[j]) < 0.6 * std::abs(soft[j]));  // ... less when stiffer
 }
 
+TEST_CASE("StandUpTask: the foot, not the servo stiffness, sets which still stances stand",
+          "[standup]") {
+  // Straight hip and knee, a constant ankle target: docs/standup.md
+  // ("Servo gains and target range") gives the measured band; its edges here.
+  const auto outcome = [](double ankle, double kp, double kd) {
+    StandUpParams p;
+    p.startAngles = {0.0, 0.0, ankle};
+    p.startHipX = 0.05;
+    p.servoKp = {kp, kp, kp};
+    p.servoKd = {kd, kd, kd};
+    StandUpTask task(p);
+    RandomStream rng(1);
+    task.reset(rng);
+    Transition<StandUpTask::State> tr;
+    while (!(tr.terminal || tr.truncated)) tr = task.step(StandUpTask::Action::Zero());
+    return task.trialClass();
+  };
+  for (const auto& [kp, kd] : {std::pair{40.0, 1.0}, std::pair{100.0, 1.0}}) {
+    INFO("kp " << kp);
+    CHECK(outcome(-0.10, kp, kd) == StandUpClass::Stood);
+    CHECK(outcome(0.0, kp, kd) == StandUpClass::Stood);
+    CHECK(outcome(-0.12, kp, kd) == StandUpClass::FellForward);
+  }
+  CHECK(outcome(0.02, 40.0, 1.0) == StandUpClass::FellBackward);
+  CHECK(outcome(0.02, 100.0, 1.0) == StandUpClass::Stood);
+  CHECK(outcome(0.04, 100.0, 1.0) == StandUpClass::FellBackward);
+}
+
 TEST_CASE("StandUpTask: bad parameters are listed in one message", "[standup]") {
   StandUpParams p;
   p.startAngles = {0.0, 1.0};
