@@ -2,14 +2,18 @@
 // the sagittal HOAP-1 model learns to stand up from a chair with an
 // actor-critic over AE-GSBFN (or A-GSBFN, --growth a) networks.
 //
-// Defaults are the paper's parameters (ALGORITHM.md §5): gamma 0.9, alpha
-// 0.1, beta 0.02, lambda 0.6, dt 0.01 s, u_max = pi/36, M = diag(1, 0.57,
-// 1, 0.57, 1, 0.57, 1, 0.57) for actor and critic, delta_max 0.5, a_min 0.4,
-// T_add 1 s, eta 0.9, xi_max 5, T_erase 3 s. The chapter does not say which
-// exploration noise it used; this program uses low-pass-filtered Gaussian
-// noise (Morimoto & Doya), sigma 1.0 (pre-squash units), tau 0.1 s; optionally
-// scaled down where the critic's value is high (noise.v0/v1/min_scale, off by
-// default; value_scaled_low_pass_noise.hpp).
+// Defaults: the paper's learner parameters (ALGORITHM.md §5): gamma 0.9,
+// alpha 0.1, beta 0.02, lambda 0.6, dt 0.01 s, u_max = pi/36, M = diag(1,
+// 0.57, 1, 0.57, 1, 0.57, 1, 0.57) for actor and critic, delta_max 0.5,
+// a_min 0.4, T_add 1 s, eta 0.9, xi_max 5, T_erase 3 s. What the chapter
+// does not give is ours, chosen so that this model can stand up (each
+// choice measured, docs/reproducing.md "Fifth session"): a leaned seated
+// start, servo kp 100 N m/rad, targets kept from passing the upright stance
+// (hip <= 0, ankle <= -0.04 rad), and low-pass Gaussian noise (Morimoto &
+// Doya; sigma 0.3 pre-squash, tau 0.1 s) scaled down where the critic's
+// value is high (value_scaled_low_pass_noise.hpp).
+// presets/paper-model.yaml restores the earlier defaults (the plain plant,
+// feet drawn back, sigma 1.0 unscaled noise).
 // Task parameters and their readings: docs/standup.md.
 //
 // Extra outputs in --out: trajectory-trial-NNNNN.csv of the first successful
@@ -85,8 +89,18 @@ struct StandUpSetup {
       "AE-GSBFN networks, the paper's first experiment (success: standing on the feet alone, "
       "chest within 2 cm of l_stand, for the last 2 s of the 10 s trial).";
 
-  StandUpTask::Params task;
-  Noise::Params noise{.sigma = 1.0, .tau = 0.1, .dt = 0.01};
+  // The experiment's model, start and noise (ours: the chapter does not
+  // give them; docs/standup.md "The experiment's defaults"); the task's own
+  // defaults are the plain model (presets/paper-model.yaml restores them).
+  StandUpTask::Params task = [] {
+    StandUpTask::Params t;
+    t.startAngles = {-2.0, 110.0 * std::numbers::pi / 180.0, -0.44};
+    t.servoKp = {100.0, 100.0, 100.0};
+    t.servoKd = {1.0, 1.0, 1.0};
+    t.targetUpper = {0.0, 2.094395, -0.04};
+    return t;
+  }();
+  Noise::Params noise{.sigma = 0.3, .tau = 0.1, .dt = 0.01, .v0 = -6.0, .v1 = -1.0, .minScale = 0.1};
   std::int64_t trajectoryEvery = 500;
   AgentConfig agent = [] {
     AgentConfig c;  // gamma, alpha, beta, lambda, dt and the growth defaults are the paper's

@@ -21,6 +21,10 @@
 agent:
   u_max: [0.04363323129985824]
 task:
+  servo_kp: [40, 40, 30]   # the plant's gains and full target range (the
+  servo_kd: [1, 1, 0.5]     # defaults when this preset was measured)
+  target_lower: []
+  target_upper: []
   u_max: 0.04363323129985824
   start_angles: [-2.0, 1.9198622, -0.44]
 noise:

@@ -13,6 +13,13 @@
 # falls backward. AE-GSBFN actor units at trial 3000, seed 0: 158 (A-GSBFN
 # 373). Measurements and commands: docs/reproducing.md, "Third session".
 task:
+  servo_kp: [40, 40, 30]   # the plant's gains and full target range (the
+  servo_kd: [1, 1, 0.5]     # defaults when this preset was measured)
+  target_lower: []
+  target_upper: []
   start_angles: [-2.0, 1.9198622, -0.44]
 noise:
   sigma: 0.3
+  v0: 0
+  v1: 0
+  min_scale: 0
