@@ -89,17 +89,9 @@ struct StandUpSetup {
       "AE-GSBFN networks, the paper's first experiment (success: standing on the feet alone, "
       "chest within 2 cm of l_stand, for the last 2 s of the 10 s trial).";
 
-  // The experiment's model, start and noise (ours: the chapter does not
-  // give them; docs/standup.md "The experiment's defaults"); the task's own
-  // defaults are the plain model (presets/paper-model.yaml restores them).
-  StandUpTask::Params task = [] {
-    StandUpTask::Params t;
-    t.startAngles = {-2.0, 110.0 * std::numbers::pi / 180.0, -0.44};
-    t.servoKp = {100.0, 100.0, 100.0};
-    t.servoKd = {1.0, 1.0, 1.0};
-    t.targetUpper = {0.0, 2.094395, -0.04};
-    return t;
-  }();
+  // The experiment's model and start (ours: the chapter does not give them;
+  // standUpExperimentParams()); presets/paper-model.yaml restores the plain model.
+  StandUpTask::Params task = aegsbfn::examples::standUpExperimentParams();
   Noise::Params noise{.sigma = 0.3, .tau = 0.1, .dt = 0.01, .v0 = -6.0, .v1 = -1.0, .minScale = 0.1};
   std::int64_t trajectoryEvery = 500;
   AgentConfig agent = [] {

@@ -201,6 +201,21 @@ struct StandUpParams {
   }
 };
 
+/// The task of aegsbfn-standup's defaults: StandUpParams{} (the plain
+/// model) with what the chapter leaves open chosen so that this model can
+/// stand up (docs/standup.md, "The experiment's defaults"): the leaned
+/// seated start, servo kp 100 / kd 1 on all three pairs, and no hip target
+/// past straight nor ankle target past -0.04 rad (the middle of the band of
+/// still ankle targets that stand).
+[[nodiscard]] inline StandUpParams standUpExperimentParams() {
+  StandUpParams t;
+  t.startAngles = {-2.0, 110.0 * std::numbers::pi / 180.0, -0.44};
+  t.servoKp = {100.0, 100.0, 100.0};
+  t.servoKd = {1.0, 1.0, 1.0};
+  t.targetUpper = {0.0, 2.094395, -0.04};
+  return t;
+}
+
 class StandUpTask {
  public:
   using State = Vector<double, 8>;

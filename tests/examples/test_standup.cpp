@@ -264,6 +264,61 @@ TEST_CASE("StandUpTask: the leaned seated start sits still, and extending from i
   CHECK(task.success());
 }
 
+// The program's default task (standUpExperimentParams: the leaned start,
+// stiff servos, targets kept from passing the upright stance). With kp 100
+// the leaned seated posture carries its own weight: it settles with the
+// buttocks at the seat's height but the seat unloaded (the seat-off
+// instant of a sit-to-stand; with the plant's gains the same posture rests
+// on the seat), and with constant targets it holds that crouch for the
+// whole trial. The script's extension stands; and an extension that keeps
+// pushing every joint at the full u_max for the rest of the trial ends in
+// the still stance at the range's corner instead of toppling backwards.
+TEST_CASE("StandUpTask (the program's defaults): the crouch over the seat, and extending into the range's corner stands",
+          "[standup]") {
+  const StandUpParams p = standUpExperimentParams();
+  StandUpTask task(p);
+  CHECK(task.targetUpper() == Eigen::Vector3d(0.0, 2.094395, -0.04));
+  RandomStream rng(1);
+  task.reset(rng);
+  CHECK_FALSE(task.observation().onSeat);
+  CHECK(task.observation().feetOnFloor);
+  CHECK(task.observation().trunkPitch > 0.4);  // leaned forward
+  StandUpParams soft = p;
+  soft.servoKp = StandUpParams{}.servoKp;
+  soft.servoKd = StandUpParams{}.servoKd;
+  StandUpTask onSeat(soft);
+  onSeat.reset(rng);
+  CHECK(onSeat.observation().onSeat);  // the plant's gains: it sits on the seat
+  CHECK(std::abs(task.observation().chestHeight - onSeat.observation().chestHeight) < 0.003);
+  Transition<StandUpTask::State> tr;
+  while (!(tr.terminal || tr.truncated)) tr = task.step(StandUpTask::Action::Zero());
+  CHECK(task.trialClass() == StandUpClass::Up);
+  CHECK_FALSE(task.success());  // the crouch is no stand
+  CHECK(task.observation().chestHeight < 0.26);
+
+  task.reset(rng);
+  const Eigen::Vector3d lean = task.targets();
+  extendFrom(task, lean, 0.5, 2.0);
+  INFO("extension: " << toString(task.trialClass()) << ", chest " << task.observation().chestHeight);
+  CHECK(task.success());
+
+  // After the scripted rise (3 s), every target pushed towards extension at
+  // u_max each step: the targets stop at (0, 0, -0.04) and it keeps standing.
+  task.reset(rng);
+  const Eigen::Vector3d seated = task.targets();
+  tr = {};
+  const double uMax = std::numbers::pi / 36;
+  while (!(tr.terminal || tr.truncated)) {
+    const double t = 0.01 * double(task.steps() + 1);
+    const StandUpTask::Action u = t <= 3.0 ? StandUpTask::Action(scriptedStandUp(t, seated) - task.targets())
+                                           : StandUpTask::Action(uMax, -uMax, uMax);
+    tr = task.step(u);
+  }
+  INFO("pushed: " << toString(task.trialClass()) << ", targets " << task.targets().transpose());
+  CHECK(task.targets().isApprox(Eigen::Vector3d(0.0, 0.0, -0.04)));
+  CHECK(task.success());
+}
+
 // The crouch the learner tends to settle in (hip at its flexion limit, knee
 // at its limit, ankle dorsiflexed near its limit: the feet drawn far back)
 // is a dead end for the same extension: the centre of mass is too far
@@ -688,6 +743,48 @@ TEST_CASE("aegsbfn-standup-runs: one folder per (seed, method), seed-major; a re
   CHECK(skipped == 4);
   CHECK(sweep("--seeds 0-1 --methods ae,bogus") == 2);
   CHECK(lines(log).at(0) == "aegsbfn-standup-runs: --methods: expected ae, a or none, got 'bogus'");
+  fs::remove_all(out);
+  fs::remove(log);
+}
+
+// The learning outcome of the program's defaults, short: over 1000 trials
+// AE-GSBFN learns to rise. In the fifth session's sweep (g++ 12 -O3,
+// docs/reproducing.md "Fifth session") the mean highest chest of trials
+// 901-1000 exceeded that of trials 1-100 by 0.035 m on average over seeds
+// 0-9 (0.008 to 0.070 per seed; 0.040 over seeds 0-3); another compiler's
+// rounding gives other trajectories, so the test asks for 0.01 m over seeds
+// 0-3, and for unit counts of the paper's order (72), far below the plain
+// model's 600-900 at trial 1000. About a minute on 2 cores.
+TEST_CASE("aegsbfn-standup: with its defaults AE-GSBFN learns to rise within 1000 trials",
+          "[standup][program][learning]") {
+  const fs::path out = freshDir("learn"), log = out.string() + ".stdout";
+  const std::string cmd = std::string(AEGSBFN_STANDUP_RUNS_EXE) + " --seeds 0-3 --methods ae --jobs 2 --out " +
+                          out.string() + " -- --trials 1000 --eval 0 >" + log.string() + " 2>&1";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  double gain = 0.0;
+  for (int seed = 0; seed < 4; ++seed) {
+    const fs::path dir = out / "ae" / ("seed-00" + std::to_string(seed));
+    REQUIRE(fs::exists(dir / "summary.json"));
+    const YAML::Node summary = YAML::LoadFile((dir / "summary.json").string());
+    CHECK(summary["trials"].as<int>() == 1000);
+    CHECK(summary["actor_units"].as<int>() < 200);
+    double early = 0.0, late = 0.0;
+    const std::vector<std::string> rows = lines(dir / "trials.csv");
+    REQUIRE(rows.size() == 1001);
+    for (std::size_t k = 1; k < rows.size(); ++k) {
+      std::stringstream ss(rows[k]);
+      std::string cell;
+      double chest = 0.0;
+      for (int c = 0; std::getline(ss, cell, ','); ++c)
+        if (c == 3) chest = std::stod(cell);  // max_chest_height
+      if (k <= 100) early += chest / 100.0;
+      if (k > 900) late += chest / 100.0;
+    }
+    INFO("seed " << seed << ": mean highest chest " << early << " m (trials 1-100), " << late
+                 << " m (901-1000), actor units " << summary["actor_units"].as<int>());
+    gain += (late - early) / 4.0;
+  }
+  CHECK(gain > 0.01);
   fs::remove_all(out);
   fs::remove(log);
 }
