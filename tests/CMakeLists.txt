@@ -38,6 +38,14 @@ function(aegsbfn_add_test name)
   catch_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${label}")
 endfunction()
 
+# catch_discover_tests splits a test name at ';' (a CMake list separator):
+# such a test is registered under a truncated name that matches no test
+# case, so CTest "passes" it without running anything. Names must not hold
+# one; this check fails naming the offending lines.
+add_test(NAME "test names hold no ';'"
+         COMMAND sh -c "! grep -rn 'TEST_CASE(\"[^\"]*;' '${CMAKE_CURRENT_SOURCE_DIR}'")
+set_tests_properties("test names hold no ';'" PROPERTIES LABELS unit-lint)
+
 add_subdirectory(core)
 foreach(area network growth learning io kinematics hardware simbody examples tools regression packaging)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)

@@ -69,7 +69,7 @@ TEST_CASE("below(n) stays in range and covers it", "[core][random]") {
   for (int c : counts) CHECK(std::abs(c - 10000) < 600);
 }
 
-TEST_CASE("state round trip restores the sequence; zero state is refused", "[core][random]") {
+TEST_CASE("state round trip restores the sequence, zero state is refused", "[core][random]") {
   RandomStream a(99);
   for (int i = 0; i < 10; ++i) a();
   const auto saved = a.state();

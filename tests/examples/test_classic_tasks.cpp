@@ -363,7 +363,7 @@ TEST_CASE("Maze: free motion, walls block and the agent slides", "[classic][maze
   }
 }
 
-TEST_CASE("Maze: the goal is terminal with its reward; 400-step limit", "[classic][maze]") {
+TEST_CASE("Maze: the goal is terminal with its reward, 400-step limit", "[classic][maze]") {
   Maze maze;
   maze.setPosition(8.3, 5.0);
   const auto t = maze.step(Maze::Action(1.0, 0.0));

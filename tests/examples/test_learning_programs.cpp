@@ -270,7 +270,7 @@ TEST_CASE("aegsbfn-pendulum: bad flags and configs exit non-zero and create no -
   fs::remove(cfg);
 }
 
-TEST_CASE("aegsbfn-pendulum: a short run writes every output; same seed, same rows",
+TEST_CASE("aegsbfn-pendulum: a short run writes every output, same seed, same rows",
           "[programs][cli]") {
   const std::string exe = AEGSBFN_PENDULUM_EXE;
   const fs::path a = freshDir("runA"), b = freshDir("runB"), c = freshDir("runC");

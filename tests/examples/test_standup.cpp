@@ -434,7 +434,7 @@ TEST_CASE("StandUpTask: sitting still for the whole trial times out without succ
   CHECK(seated.trialStats().meanAbsAction == 0.0);
 }
 
-TEST_CASE("ValueScaledLowPassNoise: off, it is LowPassNoise; on, it shrinks with the value", "[standup][noise]") {
+TEST_CASE("ValueScaledLowPassNoise: off, it is LowPassNoise, on, it shrinks with the value", "[standup][noise]") {
   using aegsbfn::examples::ValueScaledLowPassNoise;
   LowPassNoise plain(LowPassNoise::Params{0.7, 0.1, 0.01});
   ValueScaledLowPassNoise off(ValueScaledLowPassNoise::Params{0.7, 0.1, 0.01});
@@ -640,7 +640,7 @@ TEST_CASE("aegsbfn-standup: the shipped presets load and run", "[standup][progra
   CHECK(n >= 1);
 }
 
-TEST_CASE("aegsbfn-standup: a short run writes every output; --resume continues it", "[standup][program]") {
+TEST_CASE("aegsbfn-standup: a short run writes every output, --resume continues it", "[standup][program]") {
   const fs::path a = freshDir("a"), b = freshDir("b");
   REQUIRE(run("--trials 4 --seed 7 --eval 1 --checkpoint-every 2 --out " + a.string()) == 0);
   for (const char* f : {"monitor.csv", "config.yaml", "summary.json", "trajectory-trial-00001.csv",
@@ -707,7 +707,7 @@ TEST_CASE("aegsbfn-standup: a short run writes every output; --resume continues 
   fs::remove_all(b);
 }
 
-TEST_CASE("aegsbfn-standup-runs: one folder per (seed, method), seed-major; a rerun skips them",
+TEST_CASE("aegsbfn-standup-runs: one folder per (seed, method), seed-major, a rerun skips them",
           "[standup][program]") {
   const fs::path out = freshDir("runs"), log = out.string() + ".stdout";
   const auto sweep = [&](const std::string& flags) {

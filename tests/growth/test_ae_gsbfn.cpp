@@ -233,7 +233,7 @@ TEST_CASE("beginTrial resets xi but not psi or tau", "[growth][ae-gsbfn]") {
   CHECK(ages(0) == 3);
 }
 
-TEST_CASE("every psi and tau advance one step per afterStep; a new unit starts at age 0",
+TEST_CASE("every psi and tau advance one step per afterStep, a new unit starts at age 0",
           "[growth][ae-gsbfn]") {
   Harness<Net2> h(2, {});
   h.net.addUnit(kOrigin);

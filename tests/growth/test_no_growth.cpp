@@ -27,7 +27,7 @@ TEST_CASE("placeGrid puts the points exactly where specified, first dimension fa
   }
 }
 
-TEST_CASE("placeGrid: a count of 1 sits at the middle; units already present are kept",
+TEST_CASE("placeGrid: a count of 1 sits at the middle, units already present are kept",
           "[growth][grid]") {
   GaussianSoftmaxNetwork<Dynamic, 2, float> net(ShapeMatrix<Dynamic, float>::uniform(3, 1.0f), 2);
   net.addUnit(Eigen::Vector3f(9, 9, 9));

@@ -119,7 +119,7 @@ TEST_CASE("a refused non-finite save leaves the previous file and creates no tem
   CHECK(dir.files() == std::vector<std::string>{"ckpt.aegc"});
 }
 
-TEST_CASE("a writer killed mid-save leaves the old checkpoint loadable; startup cleans up",
+TEST_CASE("a writer killed mid-save leaves the old checkpoint loadable, startup cleans up",
           "[io][atomic]") {
   test::ScratchDir dir("kill");
   const Net good = test::makeRandomNetwork<Net>(2, 1, 4, 5);

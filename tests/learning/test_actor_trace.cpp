@@ -124,7 +124,7 @@ TEST_CASE("actor trace: two steps by hand, and a new trial clears it", "[learnin
   CHECK(agent.actorNetwork().eligibility().isZero(0));
 }
 
-TEST_CASE("actor trace: setActorLambda switches it between trials; bad values are refused",
+TEST_CASE("actor trace: setActorLambda switches it between trials, bad values are refused",
           "[learning][actor_trace]") {
   Agent agent = makeAgent(0.0, {{0.4, -0.7}, {-0.2, 0.3}});
   agent.setActorLambda(0.5);

@@ -216,7 +216,7 @@ TEST_CASE("a non-finite state from the task aborts the trial after a skipped upd
   REQUIRE(agent.counters().skippedUpdates == 2);
 }
 
-TEST_CASE("same seed, same trials and weights; another seed, different (L6)",
+TEST_CASE("same seed, same trials and weights, another seed, different (L6)",
           "[learning][train][reliability][L6]") {
   const std::uint64_t seed = aegsbfn::test::testSeed(21);
   auto a = makeAgent(seed), b = makeAgent(seed), c = makeAgent(seed + 1);

@@ -127,7 +127,7 @@ TEST_CASE("the unit cap refuses allocations and counts every refusal", "[network
   CHECK(net.refusedAllocations() == 2);
 }
 
-TEST_CASE("ids are unique across removal; clear keeps capacity; counters restore",
+TEST_CASE("ids are unique across removal, clear keeps capacity, counters restore",
           "[network][units]") {
   GaussianSoftmaxNetwork<1, 1> net(ShapeMatrix<1>::uniform(1, 1.0));
   for (int i = 0; i < 5; ++i) net.addUnit(Eigen::Matrix<double, 1, 1>(double(i)));

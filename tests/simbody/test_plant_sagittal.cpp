@@ -266,7 +266,7 @@ TEST_CASE("SagittalHumanoid: NaN and out-of-range targets are rejected before in
   CHECK(after == before);
 }
 
-TEST_CASE("SagittalHumanoid: pressures sum to the feet's floor load; CSV export", "[simbody][plant]") {
+TEST_CASE("SagittalHumanoid: pressures sum to the feet's floor load, CSV export", "[simbody][plant]") {
   SagittalHumanoid plant(hoap1(), chairOptions());
   Eigen::VectorXd p;
   plant.pressures(p);

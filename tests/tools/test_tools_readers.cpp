@@ -47,7 +47,7 @@ TEST_CASE("JsonValue rejects malformed JSON with source, line and column", "[too
   CHECK_THROWS_WITH(JsonValue::parse("// c\n{}", "f.json"), Contains("f.json:1:1"));
 }
 
-TEST_CASE("CsvTable reads a header, quoted fields and comments; names file and line",
+TEST_CASE("CsvTable reads a header, quoted fields and comments, names file and line",
           "[tools][csv]") {
   const CsvTable t =
       CsvTable::parse("#{\"x\": 1}\r\na,b,c\r\n1,\"q, \"\"r\"\"\",3\r\n\r\n4,,6\n", "t.csv");
