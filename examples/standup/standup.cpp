@@ -92,7 +92,8 @@ struct StandUpSetup {
   // The experiment's model and start (ours: the chapter does not give them;
   // standUpExperimentParams()); presets/paper-model.yaml restores the plain model.
   StandUpTask::Params task = aegsbfn::examples::standUpExperimentParams();
-  Noise::Params noise{.sigma = 0.3, .tau = 0.1, .dt = 0.01, .v0 = -6.0, .v1 = -1.0, .minScale = 0.1};
+  Noise::Params noise{
+      .sigma = 0.3, .tau = 0.1, .dt = 0.01, .v0 = -6.0, .v1 = -1.0, .minScale = 0.1};
   std::int64_t trajectoryEvery = 500;
   AgentConfig agent = [] {
     AgentConfig c;  // gamma, alpha, beta, lambda, dt and the growth defaults are the paper's
@@ -142,9 +143,9 @@ struct StandUpSetup {
     t.add("task.servo_kd", &task.servoKd,
           "servo damping (velocity-loop gain) of the same pairs, N m s/rad");
     t.addOptionalList("task.target_lower", &task.targetLower,
-          "lowest servo targets (hip, knee, ankle), rad; empty: the joint limits");
+                      "lowest servo targets (hip, knee, ankle), rad; empty: the joint limits");
     t.addOptionalList("task.target_upper", &task.targetUpper,
-          "highest servo targets (hip, knee, ankle), rad; empty: the joint limits");
+                      "highest servo targets (hip, knee, ankle), rad; empty: the joint limits");
     t.add("task.trajectory_every", &trajectoryEvery,
           "write the trajectory CSV of every Nth trial (0: none; first success and last always)");
     t.add("noise.sigma", &noise.sigma, "low-pass noise: stationary sd, pre-squash units");

@@ -152,8 +152,9 @@ struct StandUpParams {
   std::vector<double> servoKd{1.0, 1.0, 0.5};
   /// Range of the servo targets (hip, knee, ankle pitch), rad: after adding
   /// u the targets are clamped to it. Empty (default): the joint limits.
-  /// Narrower ranges, e.g. no hip or knee target past straight, are a
-  /// variant (docs/reproducing.md); each must lie within the joint limits.
+  /// A narrower range (standUpExperimentParams keeps the hip and ankle
+  /// targets from passing the upright stance) must lie within the joint
+  /// limits and hold the start angles.
   std::vector<double> targetLower;
   std::vector<double> targetUpper;
 
@@ -181,8 +182,10 @@ struct StandUpParams {
     p.requirePositive("max_forward_pitch", maxForwardPitch);
     p.requirePositive("max_backward_pitch", maxBackwardPitch);
     p.requirePositive("success_tolerance", successTolerance);
-    if (servoKp.size() != 3) p.add("servo_kp must hold 3 gains (hip, knee, ankle), got ", servoKp.size());
-    if (servoKd.size() != 3) p.add("servo_kd must hold 3 gains (hip, knee, ankle), got ", servoKd.size());
+    if (servoKp.size() != 3)
+      p.add("servo_kp must hold 3 gains (hip, knee, ankle), got ", servoKp.size());
+    if (servoKd.size() != 3)
+      p.add("servo_kd must hold 3 gains (hip, knee, ankle), got ", servoKd.size());
     for (double k : servoKp)
       if (!(k >= 0.0 && std::isfinite(k))) p.add("servo_kp must be finite and >= 0, got ", k);
     for (double k : servoKd)
@@ -190,10 +193,12 @@ struct StandUpParams {
     for (const auto* r : {&targetLower, &targetUpper})
       if (!r->empty() && r->size() != 3)
         p.add(r == &targetLower ? "target_lower" : "target_upper",
-              " must be empty (the joint limits) or hold 3 angles (hip, knee, ankle), got ", r->size());
+              " must be empty (the joint limits) or hold 3 angles (hip, knee, ankle), got ",
+              r->size());
     for (const auto* r : {&targetLower, &targetUpper})
       for (double a : *r)
-        if (!std::isfinite(a)) p.add(r == &targetLower ? "target_lower" : "target_upper", " must be finite, got ", a);
+        if (!std::isfinite(a))
+          p.add(r == &targetLower ? "target_lower" : "target_upper", " must be finite, got ", a);
     if (!(balanceSeconds >= 0.0 && balanceSeconds <= trialSeconds))
       p.add("balance_seconds must be in [0, trial_seconds = ", trialSeconds, "], got ",
             balanceSeconds);
@@ -244,9 +249,9 @@ class StandUpTask {
     for (Index j = 0; j < 3; ++j)
       if (!(params_.startAngles[std::size_t(j)] >= lower_[j] &&
             params_.startAngles[std::size_t(j)] <= upper_[j]))
-        throwInvalidArgument("StandUpTask", "start_angles[", j, "] = ",
-                             params_.startAngles[std::size_t(j)], " rad is outside the target range [",
-                             lower_[j], ", ", upper_[j], "]");
+        throwInvalidArgument("StandUpTask", "start_angles[", j,
+                             "] = ", params_.startAngles[std::size_t(j)],
+                             " rad is outside the target range [", lower_[j], ", ", upper_[j], "]");
     maxSteps_ = static_cast<std::int64_t>(std::llround(params_.trialSeconds / params_.dt));
     balanceSteps_ = static_cast<std::int64_t>(std::llround(params_.balanceSeconds / params_.dt));
     restart();

@@ -223,7 +223,8 @@ TEST_CASE("ParameterTable: only an optional list may be empty, and [] round-trip
     FAIL("no error");
   } catch (const std::runtime_error& e) {
     const std::string m = e.what();
-    CHECK_THAT(m, Catch::Contains(":2: agent.shape: expected a non-empty list of numbers, got a list"));
+    CHECK_THAT(
+        m, Catch::Contains(":2: agent.shape: expected a non-empty list of numbers, got a list"));
     CHECK_THAT(m, !Catch::Contains("task.range"));
   }
   CHECK(range.size() == 2);  // nothing assigned from an invalid file
@@ -236,7 +237,8 @@ TEST_CASE("ParameterTable: only an optional list may be empty, and [] round-trip
   CHECK(range.empty());
   CHECK(shape == std::vector<double>{1.0});
   { std::ofstream(f) << "task:\n  range: 3\n"; }
-  CHECK_THROWS_WITH(t.load(f.string()), Catch::Contains("task.range: expected a list of numbers, got '3'"));
+  CHECK_THROWS_WITH(t.load(f.string()),
+                    Catch::Contains("task.range: expected a list of numbers, got '3'"));
   fs::remove(f);
 }
 

@@ -273,8 +273,10 @@ TEST_CASE("StandUpTask: the leaned seated start sits still, and extending from i
 // whole trial. The script's extension stands; and an extension that keeps
 // pushing every joint at the full u_max for the rest of the trial ends in
 // the still stance at the range's corner instead of toppling backwards.
-TEST_CASE("StandUpTask (the program's defaults): the crouch over the seat, and extending into the range's corner stands",
-          "[standup]") {
+TEST_CASE(
+    "StandUpTask (the program's defaults): the crouch over the seat, and extending into the "
+    "range's corner stands",
+    "[standup]") {
   const StandUpParams p = standUpExperimentParams();
   StandUpTask task(p);
   CHECK(task.targetUpper() == Eigen::Vector3d(0.0, 2.094395, -0.04));
@@ -299,7 +301,8 @@ TEST_CASE("StandUpTask (the program's defaults): the crouch over the seat, and e
   task.reset(rng);
   const Eigen::Vector3d lean = task.targets();
   extendFrom(task, lean, 0.5, 2.0);
-  INFO("extension: " << toString(task.trialClass()) << ", chest " << task.observation().chestHeight);
+  INFO("extension: " << toString(task.trialClass()) << ", chest "
+                     << task.observation().chestHeight);
   CHECK(task.success());
 
   // After the scripted rise (3 s), every target pushed towards extension at
@@ -310,8 +313,9 @@ TEST_CASE("StandUpTask (the program's defaults): the crouch over the seat, and e
   const double uMax = std::numbers::pi / 36;
   while (!(tr.terminal || tr.truncated)) {
     const double t = 0.01 * double(task.steps() + 1);
-    const StandUpTask::Action u = t <= 3.0 ? StandUpTask::Action(scriptedStandUp(t, seated) - task.targets())
-                                           : StandUpTask::Action(uMax, -uMax, uMax);
+    const StandUpTask::Action u =
+        t <= 3.0 ? StandUpTask::Action(scriptedStandUp(t, seated) - task.targets())
+                 : StandUpTask::Action(uMax, -uMax, uMax);
     tr = task.step(u);
   }
   INFO("pushed: " << toString(task.trialClass()) << ", targets " << task.targets().transpose());
@@ -434,7 +438,8 @@ TEST_CASE("StandUpTask: sitting still for the whole trial times out without succ
   CHECK(seated.trialStats().meanAbsAction == 0.0);
 }
 
-TEST_CASE("ValueScaledLowPassNoise: off, it is LowPassNoise, on, it shrinks with the value", "[standup][noise]") {
+TEST_CASE("ValueScaledLowPassNoise: off it is LowPassNoise, on it shrinks with the value",
+          "[standup][noise]") {
   using aegsbfn::examples::ValueScaledLowPassNoise;
   LowPassNoise plain(LowPassNoise::Params{0.7, 0.1, 0.01});
   ValueScaledLowPassNoise off(ValueScaledLowPassNoise::Params{0.7, 0.1, 0.01});
@@ -523,9 +528,11 @@ TEST_CASE("StandUpTask: stiffer servos sag less under the body's weight", "[stan
   };
   const Eigen::Vector3d soft = sagAfterOneSecond(0.0, 0.0);  // the defaults, kp 40 / 40 / 30
   const Eigen::Vector3d stiff = sagAfterOneSecond(100.0, 1.0);
-  INFO("sag (rad) with the default gains " << soft.transpose() << ", with kp 100 " << stiff.transpose());
+  INFO("sag (rad) with the default gains " << soft.transpose() << ", with kp 100 "
+                                           << stiff.transpose());
   CHECK(std::abs(soft[1]) > 0.005);  // the knee visibly gives way ...
-  for (Index j = 0; j < 3; ++j) CHECK(std::abs(stiff[j]) < 0.6 * std::abs(soft[j]));  // ... less when stiffer
+  for (Index j = 0; j < 3; ++j)
+    CHECK(std::abs(stiff[j]) < 0.6 * std::abs(soft[j]));  // ... less when stiffer
 }
 
 TEST_CASE("StandUpTask: the foot, not the servo stiffness, sets which still stances stand",
@@ -584,19 +591,21 @@ TEST_CASE("StandUpTask: bad parameters are listed in one message", "[standup]") 
     const std::string m = e.what();
     CHECK(m.find("servo_kp must hold 3 gains") != std::string::npos);
     CHECK(m.find("servo_kd must be finite and > 0, got 0") != std::string::npos);
-    CHECK(m.find("target_lower must be empty (the joint limits) or hold 3 angles") != std::string::npos);
+    CHECK(m.find("target_lower must be empty (the joint limits) or hold 3 angles") !=
+          std::string::npos);
   }
 
   // Ranges are checked against the joint limits once the model is read.
   StandUpParams r;
-  r.targetUpper = {0.0, 2.5, 0.0};    // the knee's limit is 2.094
-  r.targetLower = {-2.0, 0.0, 0.5};   // the ankle's range would be [0.5, 0]
+  r.targetUpper = {0.0, 2.5, 0.0};   // the knee's limit is 2.094
+  r.targetLower = {-2.0, 0.0, 0.5};  // the ankle's range would be [0.5, 0]
   try {
     StandUpTask t(r);
     FAIL("no exception");
   } catch (const std::invalid_argument& e) {
     const std::string m = e.what();
-    CHECK(m.find("the knee target range [0, 2.5] must lie within the joint limits") != std::string::npos);
+    CHECK(m.find("the knee target range [0, 2.5] must lie within the joint limits") !=
+          std::string::npos);
     CHECK(m.find("the ankle target range [0.5, 0] is empty") != std::string::npos);
   }
   StandUpParams s;
@@ -640,7 +649,8 @@ TEST_CASE("aegsbfn-standup: the shipped presets load and run", "[standup][progra
   CHECK(n >= 1);
 }
 
-TEST_CASE("aegsbfn-standup: a short run writes every output, --resume continues it", "[standup][program]") {
+TEST_CASE("aegsbfn-standup: a short run writes every output, --resume continues it",
+          "[standup][program]") {
   const fs::path a = freshDir("a"), b = freshDir("b");
   REQUIRE(run("--trials 4 --seed 7 --eval 1 --checkpoint-every 2 --out " + a.string()) == 0);
   for (const char* f : {"monitor.csv", "config.yaml", "summary.json", "trajectory-trial-00001.csv",
@@ -758,8 +768,9 @@ TEST_CASE("aegsbfn-standup-runs: one folder per (seed, method), seed-major, a re
 TEST_CASE("aegsbfn-standup: with its defaults AE-GSBFN learns to rise within 1000 trials",
           "[standup][program][learning]") {
   const fs::path out = freshDir("learn"), log = out.string() + ".stdout";
-  const std::string cmd = std::string(AEGSBFN_STANDUP_RUNS_EXE) + " --seeds 0-3 --methods ae --jobs 2 --out " +
-                          out.string() + " -- --trials 1000 --eval 0 >" + log.string() + " 2>&1";
+  const std::string cmd = std::string(AEGSBFN_STANDUP_RUNS_EXE) +
+                          " --seeds 0-3 --methods ae --jobs 2 --out " + out.string() +
+                          " -- --trials 1000 --eval 0 >" + log.string() + " 2>&1";
   REQUIRE(std::system(cmd.c_str()) == 0);
   double gain = 0.0;
   for (int seed = 0; seed < 4; ++seed) {
