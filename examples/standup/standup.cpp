@@ -124,6 +124,8 @@ struct StandUpSetup {
           "seated start: hip pitch, knee, ankle pitch, rad (feet drawn back by default)");
     t.add("task.start_hip_x", &task.startHipX, "start x of the hip centre in the chair frame, m");
     t.add("task.start_trunk_pitch", &task.startTrunkPitch, "start trunk pitch, rad (forward > 0)");
+    t.add("task.start_target_offset", &task.startTargetOffset,
+          "start servo targets minus start_angles (hip, knee, ankle), rad; held while settling");
     t.add("task.seat_height", &task.seatHeight, "seat-top height, m (0: chair.urdf's 0.108 m)");
     t.add("task.l_stand", &task.lStand, "chest (chest_imu) height standing, m");
     t.add("task.l_down", &task.lDown, "chest height fallen, m; below it the trial fails");

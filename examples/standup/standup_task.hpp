@@ -133,6 +133,11 @@ struct StandUpParams {
   /// Seat-top height, m; 0 keeps the chair file's (0.108 m).
   double seatHeight = 0.0;
   double startTrunkPitch = 0.0;   ///< rad, forward > 0
+  /// Start servo targets minus start_angles (hip, knee, ankle; rad), held
+  /// while the plant settles and at the trial's start; zero: the targets are
+  /// the start posture. A more flexed knee target presses the robot onto
+  /// the seat.
+  std::vector<double> startTargetOffset{0.0, 0.0, 0.0};
   double lStand = 0.35;           ///< chest height standing, m
   double lDown = 0.20;            ///< chest height fallen, m (also a fall criterion)
   double heightWeight = 1.0;      ///< weight of the chest-height term
@@ -171,6 +176,11 @@ struct StandUpParams {
     if (!(seatHeight >= 0.0 && std::isfinite(seatHeight)))
       p.add("seat_height must be finite and >= 0 (0: the chair file's), got ", seatHeight);
     if (!std::isfinite(startHipX)) p.add("start_hip_x must be finite, got ", startHipX);
+    if (startTargetOffset.size() != 3)
+      p.add("start_target_offset must hold 3 angles (hip, knee, ankle), got ",
+            startTargetOffset.size());
+    for (double a : startTargetOffset)
+      if (!std::isfinite(a)) p.add("start_target_offset must be finite, got ", a);
     if (!std::isfinite(startTrunkPitch))
       p.add("start_trunk_pitch must be finite, got ", startTrunkPitch);
     p.requirePositive("l_down", lDown);
@@ -237,6 +247,9 @@ class StandUpTask {
                                       params_.startAngles[2]);
     o.initialHipX = params_.startHipX;
     o.initialTrunkPitch = params_.startTrunkPitch;
+    o.settleTargetOffset = Eigen::Vector3d(params_.startTargetOffset[0],
+                                           params_.startTargetOffset[1],
+                                           params_.startTargetOffset[2]);
     o.plant.gains.clear();
     for (std::size_t j = 0; j < 3; ++j)
       o.plant.gains.push_back({o.model.joints[j], {params_.servoKp[j], params_.servoKd[j]}});
@@ -246,12 +259,17 @@ class StandUpTask {
     lower_ = lo.head<3>();
     upper_ = hi.head<3>();
     narrowTargetRange(lo.head<3>(), hi.head<3>());
-    for (Index j = 0; j < 3; ++j)
-      if (!(params_.startAngles[std::size_t(j)] >= lower_[j] &&
-            params_.startAngles[std::size_t(j)] <= upper_[j]))
-        throwInvalidArgument("StandUpTask", "start_angles[", j,
-                             "] = ", params_.startAngles[std::size_t(j)],
+    for (Index j = 0; j < 3; ++j) {
+      const double a = params_.startAngles[std::size_t(j)];
+      const double t = a + params_.startTargetOffset[std::size_t(j)];
+      if (!(a >= lower_[j] && a <= upper_[j]))
+        throwInvalidArgument("StandUpTask", "start_angles[", j, "] = ", a,
                              " rad is outside the target range [", lower_[j], ", ", upper_[j], "]");
+      if (!(t >= lower_[j] && t <= upper_[j]))
+        throwInvalidArgument("StandUpTask", "start_angles[", j, "] + start_target_offset[", j,
+                             "] = ", t, " rad is outside the target range [", lower_[j], ", ",
+                             upper_[j], "]");
+    }
     maxSteps_ = static_cast<std::int64_t>(std::llround(params_.trialSeconds / params_.dt));
     balanceSteps_ = static_cast<std::int64_t>(std::llround(params_.balanceSeconds / params_.dt));
     restart();
@@ -408,8 +426,9 @@ class StandUpTask {
   void restart() {
     const HardwareStatus st = plant_->reset();
     if (!st) throw std::runtime_error("StandUpTask: plant reset failed: " + st.detail);
-    targets_ = Eigen::Vector3d(params_.startAngles[0], params_.startAngles[1],
-                               params_.startAngles[2]);
+    targets_ = Eigen::Vector3d(params_.startAngles[0] + params_.startTargetOffset[0],
+                               params_.startAngles[1] + params_.startTargetOffset[1],
+                               params_.startAngles[2] + params_.startTargetOffset[2]);
     obs_ = plant_->observe();
     state_ = stateOf(obs_);
     if (recorder_) {

@@ -323,6 +323,37 @@ TEST_CASE(
   CHECK(task.success());
 }
 
+// start_target_offset: the same leaned posture with the knee target 0.05
+// rad more flexed than the posture presses the robot onto the seat, where
+// it stays with constant targets (the loaded start of docs/reproducing.md,
+// "Fifth session"); the trial starts from those targets.
+TEST_CASE("StandUpTask: a start target offset seats the stiff-servo robot on the seat", "[standup]") {
+  StandUpParams p = standUpExperimentParams();
+  p.startTargetOffset = {0.0, 0.05, 0.0};
+  StandUpTask task(p);
+  RandomStream rng(1);
+  task.reset(rng);
+  CHECK(task.observation().onSeat);
+  CHECK(task.observation().feetOnFloor);
+  CHECK(task.targets() ==
+        Eigen::Vector3d(p.startAngles[0], p.startAngles[1] + 0.05, p.startAngles[2]));
+  Transition<StandUpTask::State> tr;
+  int onSeat = 0;
+  while (!(tr.terminal || tr.truncated)) {
+    tr = task.step(StandUpTask::Action::Zero());
+    onSeat += task.observation().onSeat;
+  }
+  CHECK(onSeat == 1000);
+  CHECK(task.trialClass() == StandUpClass::Seated);
+
+  StandUpParams bad = standUpExperimentParams();
+  bad.startTargetOffset = {-0.05, 0.0, 0.0};  // the hip target would pass its limit, -2.007
+  CHECK_THROWS_WITH(StandUpTask(bad), Catch::Contains("start_angles[0] + start_target_offset[0] = ") &&
+                                          Catch::Contains("is outside the target range"));
+  bad.startTargetOffset = {0.0, 0.05};
+  CHECK_THROWS_WITH(StandUpTask(bad), Catch::Contains("start_target_offset must hold 3 angles"));
+}
+
 // The crouch the learner tends to settle in (hip at its flexion limit, knee
 // at its limit, ankle dorsiflexed near its limit: the feet drawn far back)
 // is a dead end for the same extension: the centre of mass is too far

@@ -218,6 +218,11 @@ struct SagittalHumanoidOptions {
   std::vector<std::string> pressureSensors{"r_fsr_1", "r_fsr_2", "r_fsr_3", "r_fsr_4",
                                            "l_fsr_1", "l_fsr_2", "l_fsr_3", "l_fsr_4"};
   double initialPenetration = 3e-4;  ///< m
+  /// Added to initialAngles for the servo targets held while settling (rad;
+  /// zero: hold the initial posture). A knee target flexed past the posture
+  /// presses a seated robot onto the seat when stiff servos would hold it
+  /// just above it.
+  Eigen::Vector3d settleTargetOffset = Eigen::Vector3d::Zero();
 
   /// Lumped-pair gains (SIMBODY-NOTES.md, planar model): kp 40/40/30,
   /// kd 1/1/0.5; the seat of models/hoap1/chair.urdf (top at 0.108 m,
@@ -257,7 +262,7 @@ class SagittalHumanoid : public PlantCore {
     setPlanarBase(sopt_.initialTrunkPitch, sopt_.initialHipX, z - sopt_.initialPenetration);
     (void)frame(sopt_.imuFrame);
     if (!sopt_.pressureSensors.empty()) setPressureSensors(sopt_.pressureSensors);
-    settle(Eigen::VectorXd(sopt_.initialAngles));
+    settle(Eigen::VectorXd(sopt_.initialAngles + sopt_.settleTargetOffset));
   }
 
   /// One control step toward the given hip, knee and ankle targets (rad).
