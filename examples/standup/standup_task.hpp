@@ -200,15 +200,14 @@ struct StandUpParams {
       if (!(k >= 0.0 && std::isfinite(k))) p.add("servo_kp must be finite and >= 0, got ", k);
     for (double k : servoKd)
       if (!(k > 0.0 && std::isfinite(k))) p.add("servo_kd must be finite and > 0, got ", k);
-    for (const auto* r : {&targetLower, &targetUpper})
-      if (!r->empty() && r->size() != 3)
-        p.add(r == &targetLower ? "target_lower" : "target_upper",
-              " must be empty (the joint limits) or hold 3 angles (hip, knee, ankle), got ",
-              r->size());
-    for (const auto* r : {&targetLower, &targetUpper})
-      for (double a : *r)
-        if (!std::isfinite(a))
-          p.add(r == &targetLower ? "target_lower" : "target_upper", " must be finite, got ", a);
+    for (const auto& [name, range] : {std::pair{"target_lower", &targetLower},
+                                      std::pair{"target_upper", &targetUpper}}) {
+      if (!range->empty() && range->size() != 3)
+        p.add(name, " must be empty (the joint limits) or hold 3 angles (hip, knee, ankle), got ",
+              range->size());
+      for (double a : *range)
+        if (!std::isfinite(a)) p.add(name, " must be finite, got ", a);
+    }
     if (!(balanceSeconds >= 0.0 && balanceSeconds <= trialSeconds))
       p.add("balance_seconds must be in [0, trial_seconds = ", trialSeconds, "], got ",
             balanceSeconds);
@@ -243,13 +242,11 @@ class StandUpTask {
     o.plant.controlStep = params_.dt;
     o.plant.chair = ChairSeat::fromModel(readUrdf(params_.chairUrdf));
     if (params_.seatHeight > 0.0) o.plant.chair.height = params_.seatHeight;
-    o.initialAngles = Eigen::Vector3d(params_.startAngles[0], params_.startAngles[1],
-                                      params_.startAngles[2]);
+    o.initialAngles = Eigen::Vector3d(params_.startAngles.data());
     o.initialHipX = params_.startHipX;
     o.initialTrunkPitch = params_.startTrunkPitch;
-    o.settleTargetOffset = Eigen::Vector3d(params_.startTargetOffset[0],
-                                           params_.startTargetOffset[1],
-                                           params_.startTargetOffset[2]);
+    o.settleTargetOffset = Eigen::Vector3d(params_.startTargetOffset.data());
+    startTargets_ = o.initialAngles + o.settleTargetOffset;
     o.plant.gains.clear();
     for (std::size_t j = 0; j < 3; ++j)
       o.plant.gains.push_back({o.model.joints[j], {params_.servoKp[j], params_.servoKd[j]}});
@@ -260,8 +257,7 @@ class StandUpTask {
     upper_ = hi.head<3>();
     narrowTargetRange(lo.head<3>(), hi.head<3>());
     for (Index j = 0; j < 3; ++j) {
-      const double a = params_.startAngles[std::size_t(j)];
-      const double t = a + params_.startTargetOffset[std::size_t(j)];
+      const double a = params_.startAngles[std::size_t(j)], t = startTargets_[j];
       if (!(a >= lower_[j] && a <= upper_[j]))
         throwInvalidArgument("StandUpTask", "start_angles[", j, "] = ", a,
                              " rad is outside the target range [", lower_[j], ", ", upper_[j], "]");
@@ -426,9 +422,7 @@ class StandUpTask {
   void restart() {
     const HardwareStatus st = plant_->reset();
     if (!st) throw std::runtime_error("StandUpTask: plant reset failed: " + st.detail);
-    targets_ = Eigen::Vector3d(params_.startAngles[0] + params_.startTargetOffset[0],
-                               params_.startAngles[1] + params_.startTargetOffset[1],
-                               params_.startAngles[2] + params_.startTargetOffset[2]);
+    targets_ = startTargets_;
     obs_ = plant_->observe();
     state_ = stateOf(obs_);
     if (recorder_) {
@@ -465,6 +459,7 @@ class StandUpTask {
   std::unique_ptr<SagittalHumanoid> plant_;
   std::optional<TrajectoryRecorder> recorder_;
   Eigen::Vector3d lower_, upper_;
+  Eigen::Vector3d startTargets_;  ///< start_angles + start_target_offset
   Eigen::Vector3d targets_ = Eigen::Vector3d::Zero();
   SagittalObservation obs_;
   State state_ = State::Zero();

@@ -77,6 +77,17 @@ Eigen::Vector3d scriptedStandUp(double t, const Eigen::Vector3d& seated) {
   return {std::max(-pitch - knee - ankle, -2.0), knee, ankle};
 }
 
+/// The message of the std::invalid_argument a StandUpTask built from p
+/// throws ("" if it builds).
+std::string constructionError(const StandUpParams& p) {
+  try {
+    StandUpTask t(p);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
 StandUpTask& seatedTask() {
   static StandUpTask task;
   return task;
@@ -615,11 +626,9 @@ TEST_CASE("StandUpTask: bad parameters are listed in one message", "[standup]") 
   g.servoKp = {40.0, 40.0};
   g.servoKd = {1.0, 0.0, 1.0};
   g.targetLower = {0.0};
-  try {
-    StandUpTask t(g);
-    FAIL("no exception");
-  } catch (const std::invalid_argument& e) {
-    const std::string m = e.what();
+  {
+    const std::string m = constructionError(g);
+    REQUIRE_FALSE(m.empty());
     CHECK(m.find("servo_kp must hold 3 gains") != std::string::npos);
     CHECK(m.find("servo_kd must be finite and > 0, got 0") != std::string::npos);
     CHECK(m.find("target_lower must be empty (the joint limits) or hold 3 angles") !=
@@ -630,11 +639,9 @@ TEST_CASE("StandUpTask: bad parameters are listed in one message", "[standup]") 
   StandUpParams r;
   r.targetUpper = {0.0, 2.5, 0.0};   // the knee's limit is 2.094
   r.targetLower = {-2.0, 0.0, 0.5};  // the ankle's range would be [0.5, 0]
-  try {
-    StandUpTask t(r);
-    FAIL("no exception");
-  } catch (const std::invalid_argument& e) {
-    const std::string m = e.what();
+  {
+    const std::string m = constructionError(r);
+    REQUIRE_FALSE(m.empty());
     CHECK(m.find("the knee target range [0, 2.5] must lie within the joint limits") !=
           std::string::npos);
     CHECK(m.find("the ankle target range [0.5, 0] is empty") != std::string::npos);
