@@ -190,8 +190,14 @@ inline void urdfInput(std::span<const std::uint8_t> bytes) {
     const RobotModel model = parseUrdf(text, "fuzz.urdf");
     if (model.links.empty()) throw FuzzFinding("parseUrdf returned a model without links");
   } catch (const std::runtime_error& e) {
-    if (std::string_view(e.what()).substr(0, 10) != "fuzz.urdf:")
-      throw FuzzFinding(concat("parseUrdf error does not start with the source name: ", e.what()));
+    const std::string_view message = e.what();
+    if (message.substr(0, 10) != "fuzz.urdf:")
+      throw FuzzFinding(concat("parseUrdf error does not start with the source name: ", message));
+    // checkXmlWellFormed accepted text that SimTK::Xml then rejected: the
+    // check is looser than the parser it guards.
+    if (message.starts_with("fuzz.urdf: not well-formed XML (SimTK::Xml): "))
+      throw FuzzFinding(
+          concat("SimTK::Xml rejected text that checkXmlWellFormed accepted: ", message));
   }
 }
 

@@ -6,6 +6,7 @@ if(NOT TARGET aegsbfn::simbody)
 endif()
 
 aegsbfn_add_test(test_urdf SOURCES test_urdf_reader.cpp test_urdf_hoap1.cpp
+                 test_xml_well_formed.cpp
                  LIBS aegsbfn::simbody LABELS unit simbody)
 aegsbfn_add_test(test_plant SOURCES test_plant_humanoid.cpp test_plant_sagittal.cpp
                  LIBS aegsbfn::simbody LABELS unit simbody)

@@ -36,7 +36,9 @@
 // Every problem found is reported in one std::runtime_error whose message
 // starts with the source name (the file path) and names each offending
 // element, e.g. "hoap1.urdf: link 'r_foot_link': mass must be finite and > 0,
-// got -0.3". XML syntax errors from SimTK::Xml are rethrown the same way.
+// got -0.3". Before SimTK::Xml sees the text, checkXmlWellFormed
+// (xml_well_formed.hpp) rejects XML syntax errors the same way, with the
+// line and column.
 //
 // Thread safety: the functions are reentrant; they share no state.
 #pragma once
@@ -62,6 +64,7 @@
 #include "aegsbfn/core/error.hpp"
 #include "aegsbfn/kinematics/robot_model.hpp"
 #include "aegsbfn/simbody/simbody.hpp"
+#include "aegsbfn/simbody/xml_well_formed.hpp"
 
 namespace aegsbfn {
 
@@ -387,28 +390,17 @@ inline void checkTree(const RobotModel& model, std::vector<std::string>& problem
 /// @throws std::runtime_error naming the source, each offending element and the problem
 [[nodiscard]] inline RobotModel parseUrdf(std::string_view xmlText, std::string_view sourceName) {
   using namespace urdf_detail;
-  // Debian's SimTK bundles TinyXML built with assertions, and it has two
-  // weaknesses on damaged text (found by tests/fuzz/fuzz_urdf.cpp): a
-  // processing instruction cut off at the end ("<?xml ") hits assert(0) and
-  // aborts, and text ending inside a start tag is read a few bytes past its
-  // terminating NUL. Reject the first (and NUL bytes, at which TinyXML would
-  // silently stop) here, and hand TinyXML a NUL-padded copy for the second.
-  if (const auto nul = xmlText.find('\0'); nul != std::string_view::npos)
-    throw std::runtime_error(concat(sourceName, ": not well-formed XML: a NUL byte at offset ", nul));
-  for (std::size_t at = xmlText.find("<?"); at != std::string_view::npos;
-       at = xmlText.find("<?", at + 2)) {
-    if (xmlText.find("?>", at + 2) == std::string_view::npos)
-      throw std::runtime_error(concat(sourceName, ": not well-formed XML: the processing "
-                                                  "instruction at offset ",
-                                      at, " is not closed by '?>'"));
-  }
+  // SimTK::Xml is TinyXML built with assertions, which can abort on damaged
+  // text; it is given only text that checkXmlWellFormed accepts, NUL-padded
+  // (TinyXML reads a few bytes ahead at some points).
+  checkXmlWellFormed(xmlText, sourceName);
   std::string padded(xmlText);
   padded.append(16, '\0');
   SimTK::Xml::Document doc;
   try {
     doc.readFromString(padded.c_str());
   } catch (const std::exception& e) {
-    throw std::runtime_error(concat(sourceName, ": not well-formed XML: ", e.what()));
+    throw std::runtime_error(concat(sourceName, ": not well-formed XML (SimTK::Xml): ", e.what()));
   }
   SimTK::Xml::Element root = doc.getRootElement();
   if (root.getElementTag() != "robot")
