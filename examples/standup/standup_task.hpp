@@ -218,12 +218,15 @@ struct StandUpParams {
 /// The task of aegsbfn-standup's defaults: StandUpParams{} (the plain
 /// model) with what the chapter leaves open chosen so that this model can
 /// stand up (docs/standup.md, "The experiment's defaults"): the leaned
-/// seated start, servo kp 100 / kd 1 on all three pairs, and no hip target
-/// past straight nor ankle target past -0.04 rad (the middle of the band of
-/// still ankle targets that stand).
+/// seated start, pressed onto the seat by a knee target 0.05 rad more
+/// flexed than the posture (the stiff servos would otherwise hold the
+/// posture just clear of the seat), servo kp 100 / kd 1 on all three pairs,
+/// and no hip target past straight nor ankle target past -0.04 rad (the
+/// middle of the band of still ankle targets that stand).
 [[nodiscard]] inline StandUpParams standUpExperimentParams() {
   StandUpParams t;
   t.startAngles = {-2.0, 110.0 * std::numbers::pi / 180.0, -0.44};
+  t.startTargetOffset = {0.0, 0.05, 0.0};
   t.servoKp = {100.0, 100.0, 100.0};
   t.servoKd = {1.0, 1.0, 1.0};
   t.targetUpper = {0.0, 2.094395, -0.04};

@@ -275,17 +275,14 @@ TEST_CASE("StandUpTask: the leaned seated start sits still, and extending from i
   CHECK(task.success());
 }
 
-// The program's default task (standUpExperimentParams: the leaned start,
-// stiff servos, targets kept from passing the upright stance). With kp 100
-// the leaned seated posture carries its own weight: it settles with the
-// buttocks at the seat's height but the seat unloaded (the seat-off
-// instant of a sit-to-stand; with the plant's gains the same posture rests
-// on the seat), and with constant targets it holds that crouch for the
-// whole trial. The script's extension stands; and an extension that keeps
+// The program's default task (standUpExperimentParams: the leaned start
+// pressed onto the seat, stiff servos, targets kept from passing the
+// upright stance). With constant targets it sits on the seat for the whole
+// trial. The script's extension stands; and an extension that keeps
 // pushing every joint at the full u_max for the rest of the trial ends in
 // the still stance at the range's corner instead of toppling backwards.
 TEST_CASE(
-    "StandUpTask (the program's defaults): the crouch over the seat, and extending into the "
+    "StandUpTask (the program's defaults): seated on the loaded seat, and extending into the "
     "range's corner stands",
     "[standup]") {
   const StandUpParams p = standUpExperimentParams();
@@ -293,21 +290,20 @@ TEST_CASE(
   CHECK(task.targetUpper() == Eigen::Vector3d(0.0, 2.094395, -0.04));
   RandomStream rng(1);
   task.reset(rng);
-  CHECK_FALSE(task.observation().onSeat);
+  CHECK(task.observation().onSeat);
   CHECK(task.observation().feetOnFloor);
   CHECK(task.observation().trunkPitch > 0.4);  // leaned forward
-  StandUpParams soft = p;
-  soft.servoKp = StandUpParams{}.servoKp;
-  soft.servoKd = StandUpParams{}.servoKd;
-  StandUpTask onSeat(soft);
-  onSeat.reset(rng);
-  CHECK(onSeat.observation().onSeat);  // the plant's gains: it sits on the seat
-  CHECK(std::abs(task.observation().chestHeight - onSeat.observation().chestHeight) < 0.003);
+  CHECK(task.targets() ==
+        Eigen::Vector3d(p.startAngles[0], p.startAngles[1] + 0.05, p.startAngles[2]));
   Transition<StandUpTask::State> tr;
-  while (!(tr.terminal || tr.truncated)) tr = task.step(StandUpTask::Action::Zero());
-  CHECK(task.trialClass() == StandUpClass::Up);
-  CHECK_FALSE(task.success());  // the crouch is no stand
-  CHECK(task.observation().chestHeight < 0.26);
+  int onSeat = 0;
+  while (!(tr.terminal || tr.truncated)) {
+    tr = task.step(StandUpTask::Action::Zero());
+    onSeat += task.observation().onSeat;
+  }
+  CHECK(onSeat == 1000);
+  CHECK(task.trialClass() == StandUpClass::Seated);
+  CHECK_FALSE(task.success());
 
   task.reset(rng);
   const Eigen::Vector3d lean = task.targets();
@@ -334,28 +330,39 @@ TEST_CASE(
   CHECK(task.success());
 }
 
-// start_target_offset: the same leaned posture with the knee target 0.05
-// rad more flexed than the posture presses the robot onto the seat, where
-// it stays with constant targets (the loaded start of docs/reproducing.md,
-// "Fifth session"); the trial starts from those targets.
-TEST_CASE("StandUpTask: a start target offset seats the stiff-servo robot on the seat", "[standup]") {
+// Why the defaults hold an offset: with the targets equal to the posture,
+// the kp-100 servos carry the leaned seated posture themselves. It settles
+// with the buttocks at the seat's height but the seat unloaded (the
+// seat-off instant of a sit-to-stand; with the plant's gains the same
+// posture rests on the seat), and with constant targets it holds that
+// crouch for the whole trial, grazing the seat on a few steps (2 of 1000).
+TEST_CASE("StandUpTask: without a start target offset the stiff-servo robot hovers over the seat",
+          "[standup]") {
   StandUpParams p = standUpExperimentParams();
-  p.startTargetOffset = {0.0, 0.05, 0.0};
+  p.startTargetOffset = {0.0, 0.0, 0.0};
   StandUpTask task(p);
   RandomStream rng(1);
   task.reset(rng);
-  CHECK(task.observation().onSeat);
+  CHECK_FALSE(task.observation().onSeat);
   CHECK(task.observation().feetOnFloor);
-  CHECK(task.targets() ==
-        Eigen::Vector3d(p.startAngles[0], p.startAngles[1] + 0.05, p.startAngles[2]));
+  CHECK(task.targets() == Eigen::Vector3d(p.startAngles.data()));
+  StandUpParams soft = p;
+  soft.servoKp = StandUpParams{}.servoKp;
+  soft.servoKd = StandUpParams{}.servoKd;
+  StandUpTask onSeat(soft);
+  onSeat.reset(rng);
+  CHECK(onSeat.observation().onSeat);  // the plant's gains: it sits on the seat
+  CHECK(std::abs(task.observation().chestHeight - onSeat.observation().chestHeight) < 0.003);
   Transition<StandUpTask::State> tr;
-  int onSeat = 0;
+  int seatSteps = 0;
   while (!(tr.terminal || tr.truncated)) {
     tr = task.step(StandUpTask::Action::Zero());
-    onSeat += task.observation().onSeat;
+    seatSteps += task.observation().onSeat;
   }
-  CHECK(onSeat == 1000);
-  CHECK(task.trialClass() == StandUpClass::Seated);
+  CHECK(seatSteps < 10);  // against 1000 of 1000 with the offset
+  CHECK(task.trialClass() == StandUpClass::Up);
+  CHECK_FALSE(task.success());  // the crouch is no stand
+  CHECK(task.observation().chestHeight < 0.26);
 
   StandUpParams bad = standUpExperimentParams();
   bad.startTargetOffset = {-0.05, 0.0, 0.0};  // the hip target would pass its limit, -2.007
@@ -796,13 +803,14 @@ TEST_CASE("aegsbfn-standup-runs: one folder per (seed, method), seed-major, a re
 }
 
 // The learning outcome of the program's defaults, short: over 1000 trials
-// AE-GSBFN learns to rise. In the fifth session's sweep (g++ 12 -O3,
-// docs/reproducing.md "Fifth session") the mean highest chest of trials
-// 901-1000 exceeded that of trials 1-100 by 0.035 m on average over seeds
-// 0-9 (0.008 to 0.070 per seed; 0.040 over seeds 0-3); another compiler's
-// rounding gives other trajectories, so the test asks for 0.01 m over seeds
-// 0-3, and for unit counts of the paper's order (72), far below the plain
-// model's 600-900 at trial 1000. About a minute on 2 cores.
+// AE-GSBFN learns to rise. In the 20-seed sweep of these defaults (g++ 12
+// -O3, runs/loaded-20 of docs/reproducing.md "Fifth session") the mean
+// highest chest of trials 901-1000 exceeded that of trials 1-100 by 0.052 m
+// on average over seeds 0-9 (0.002 to 0.088 per seed; 0.052 over seeds
+// 0-3); another compiler's rounding gives other trajectories, so the test
+// asks for 0.01 m over seeds 0-3, and for unit counts of the paper's order
+// (72), far below the plain model's 600-900 at trial 1000. About 1.5
+// minutes on 2 cores.
 TEST_CASE("aegsbfn-standup: with its defaults AE-GSBFN learns to rise within 1000 trials",
           "[standup][program][learning]") {
   const fs::path out = freshDir("learn"), log = out.string() + ".stdout";

@@ -30,6 +30,7 @@ task:
   target_upper: []
   u_max: 0.04363323129985824
   start_angles: [-2.0, 1.9198622, -0.44]
+  start_target_offset: [0, 0, 0]   # (the offset came later: targets = posture)
 noise:
   sigma: 0.6
   v0: -6

@@ -18,6 +18,7 @@ task:
   target_lower: []
   target_upper: []
   start_angles: [-2.0, 1.9198622, -0.44]
+  start_target_offset: [0, 0, 0]   # (the offset came later: targets = posture)
 noise:
   sigma: 0.3
   v0: 0

@@ -13,6 +13,7 @@
 # 1382 +- 296 (docs/reproducing.md, "Fourth session").
 task:
   start_angles: [-1.5707963267948966, 1.9198621771937625, -0.3490658503988659]
+  start_target_offset: [0, 0, 0]   # (the offset came later: targets = posture)
   servo_kp: [40, 40, 30]
   servo_kd: [1, 1, 0.5]
   target_lower: []
