@@ -3,13 +3,16 @@
 // and, when the run finished, summary.json), e.g. after a Slurm array.
 //
 // Per task and method it reports the number of seeds, how many succeeded,
-// the median/min/max first successful trial, mean +- sd of the actor and
-// critic units at the last trial, and the success rate over the last 100
-// trials (docs/plotting.md). Writes OUT (JSON) and OUT with extension .txt
-// (the same as a table), and prints the table.
+// the median/min/max first successful trial (and its median over all
+// seeds), the successful trials per run, mean +- sd of the actor and critic
+// units at the last trial (and at --units-at), and the success rate over
+// the last 100 trials; per pair of methods of a task, the seed-by-seed
+// comparison of their units (docs/plotting.md). Writes OUT (JSON) and OUT
+// with extension .txt (the same as a table), and prints the table.
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -31,6 +34,11 @@ int main(int argc, char** argv) try {
   app.add_option("--last", window, "trials at the end of each run for the success rate")
       ->check(CLI::PositiveNumber)
       ->default_val(100);
+  long unitsAt = 0;
+  app.add_option("--units-at", unitsAt,
+                 "also report the actor and critic units at this trial (the paper's Fig. 9 "
+                 "compares them at trial 2922)")
+      ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   if (out.empty()) out = (std::filesystem::path(runsDir) / "aggregate.json").string();
 
@@ -42,13 +50,15 @@ int main(int argc, char** argv) try {
     if (r.trial.empty())
       std::cerr << "note: " << (r.path / "monitor.csv").string() << " has no trial yet\n";
   }
-  const auto summary = summarizeMethods(runs, window);
+  const auto summary =
+      summarizeMethods(runs, window, unitsAt > 0 ? std::optional<long>(unitsAt) : std::nullopt);
+  const auto pairs = comparePairs(runs);
   if (const auto parent = std::filesystem::path(out).parent_path(); !parent.empty())
     std::filesystem::create_directories(parent);
-  const std::string table = summaryTable(summary);
+  const std::string table = summaryTable(summary, pairs);
   {
     std::ofstream json(out, std::ios::binary);
-    json << summaryJson(summary);
+    json << summaryJson(summary, pairs);
     if (!json) throw std::runtime_error(out + ": cannot write");
   }
   const std::string tablePath = std::filesystem::path(out).replace_extension(".txt").string();

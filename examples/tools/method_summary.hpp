@@ -4,18 +4,28 @@
 // AE-GSBFN vs A-GSBFN), and its JSON and plain-text renderings.
 // No paper equation.
 //
-// Per run, from monitor.csv: the first trial with success = 1, the actor and
-// critic unit counts of the last row, and the success rate over the last
+// Per run, from monitor.csv: the first trial with success = 1, the number of
+// successful trials, the actor and critic unit counts of the last row (and,
+// if asked, of a given trial), and the success rate over the last
 // min(100, trials) rows. Per method: the number of seeds, how many had a
 // success, median/min/max of the first successful trial over the seeds that
-// had one, and mean +- sd (seed_band.hpp conventions) of the rest over the
-// seeds with at least one trial.
+// had one, its median over all seeds (a seed without a success counts as
+// later than any trial), and mean +- sd (seed_band.hpp conventions) of the
+// rest over the seeds with at least one trial.
+//
+// PairedComparison compares two methods of a task seed by seed (the seeds
+// both have, with at least one trial each): on how many seeds the first
+// ends with fewer actor / critic units than the second, and the mean +- sd
+// of the per-seed difference (first - second) with its paired t statistic
+// mean / (sd / sqrt(n)).
 //
 // Thread safety: pure functions.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -40,33 +50,56 @@ struct MethodSummary {
   double firstSuccessMedian = std::numeric_limits<double>::quiet_NaN();
   double firstSuccessMin = std::numeric_limits<double>::quiet_NaN();
   double firstSuccessMax = std::numeric_limits<double>::quiet_NaN();
-  MeanSd trials;  ///< trials per run
+  /// The median over all runs with trials, a run without a success counted
+  /// as +infinity (so +infinity when half or more never succeeded).
+  double firstSuccessMedianAll = std::numeric_limits<double>::quiet_NaN();
+  MeanSd trials;     ///< trials per run
+  MeanSd successes;  ///< successful trials per run
   MeanSd actorUnits;
   MeanSd criticUnits;
+  std::optional<long> unitsAtTrial;  ///< the trial of actorUnitsAt / criticUnitsAt, if asked
+  MeanSd actorUnitsAt;               ///< over the runs that reached unitsAtTrial
+  MeanSd criticUnitsAt;
   MeanSd successRateLast100;
   MeanSd evalMeanReturn;  ///< over runs whose summary.json has it
 };
 
-/// Groups runs by (task, method), in the order of findRunFolders().
-[[nodiscard]] inline std::vector<MethodSummary> summarizeMethods(const std::vector<RunFolder>& runs,
-                                                                 std::size_t lastWindow = 100) {
-  std::vector<MethodSummary> out;
+namespace detail {
+
+/// The runs grouped by (task, method), in the order of findRunFolders().
+[[nodiscard]] inline std::vector<std::vector<const RunFolder*>> groupByMethod(
+    const std::vector<RunFolder>& runs) {
   std::vector<std::vector<const RunFolder*>> groups;
   for (const RunFolder& r : runs) {
     std::size_t g = 0;
-    while (g < out.size() && !(out[g].task == r.task && out[g].method == r.method)) ++g;
-    if (g == out.size()) {
-      out.push_back({});
-      out.back().task = r.task;
-      out.back().method = r.method;
-      out.back().label = methodLabel(r.method);
-      groups.emplace_back();
-    }
+    while (g < groups.size() && !(groups[g].front()->task == r.task &&
+                                  groups[g].front()->method == r.method))
+      ++g;
+    if (g == groups.size()) groups.emplace_back();
     groups[g].push_back(&r);
   }
+  return groups;
+}
+
+}  // namespace detail
+
+/// Groups runs by (task, method), in the order of findRunFolders().
+/// @param lastWindow   trials at the end of each run for the success rate
+/// @param unitsAtTrial if given, also the units at this trial (runs that
+///                     did not reach it are left out of that mean)
+[[nodiscard]] inline std::vector<MethodSummary> summarizeMethods(
+    const std::vector<RunFolder>& runs, std::size_t lastWindow = 100,
+    std::optional<long> unitsAtTrial = std::nullopt) {
+  const auto groups = detail::groupByMethod(runs);
+  std::vector<MethodSummary> out(groups.size());
   for (std::size_t g = 0; g < out.size(); ++g) {
     MethodSummary& s = out[g];
-    std::vector<double> first, trials, actor, critic, rate, eval;
+    s.task = groups[g].front()->task;
+    s.method = groups[g].front()->method;
+    s.label = methodLabel(s.method);
+    s.unitsAtTrial = unitsAtTrial;
+    std::vector<double> first, firstAll, trials, wins, actor, critic, actorAt, criticAt, rate,
+        eval;
     for (const RunFolder* r : groups[g]) {
       ++s.runs;
       if (r->seed) s.seeds.push_back(*r->seed);
@@ -75,13 +108,22 @@ struct MethodSummary {
         ++s.emptyRuns;
         continue;
       }
-      if (const auto f = r->firstSuccessTrial()) {
+      const std::optional<long> f = r->firstSuccessTrial();
+      if (f) {
         ++s.succeeded;
         first.push_back(static_cast<double>(*f));
       }
+      firstAll.push_back(f ? static_cast<double>(*f) : std::numeric_limits<double>::infinity());
       trials.push_back(static_cast<double>(r->trial.size()));
+      wins.push_back(static_cast<double>(std::count(r->success.begin(), r->success.end(), 1)));
       actor.push_back(r->actorUnits.back());
       critic.push_back(r->criticUnits.back());
+      if (unitsAtTrial)
+        for (std::size_t i = 0; i < r->trial.size(); ++i)
+          if (r->trial[i] == *unitsAtTrial) {
+            actorAt.push_back(r->actorUnits[i]);
+            criticAt.push_back(r->criticUnits[i]);
+          }
       const std::size_t n = r->success.size(), w = std::min(lastWindow, n);
       double hits = 0;
       for (std::size_t i = n - w; i < n; ++i) hits += r->success[i];
@@ -92,12 +134,78 @@ struct MethodSummary {
       s.firstSuccessMin = *std::min_element(first.begin(), first.end());
       s.firstSuccessMax = *std::max_element(first.begin(), first.end());
     }
+    s.firstSuccessMedianAll = median(firstAll);
     s.trials = meanSd(trials);
+    s.successes = meanSd(wins);
     s.actorUnits = meanSd(actor);
     s.criticUnits = meanSd(critic);
+    s.actorUnitsAt = meanSd(actorAt);
+    s.criticUnitsAt = meanSd(criticAt);
     s.successRateLast100 = meanSd(rate);
     s.evalMeanReturn = meanSd(eval);
   }
+  return out;
+}
+
+/// Two methods of one task compared seed by seed (see the file comment).
+struct PairedComparison {
+  std::string task;
+  std::string first;   ///< label of the first method (in findRunFolders() order)
+  std::string second;  ///< label of the second
+  std::size_t seeds = 0;  ///< seeds both methods have, each run with trials
+  std::size_t actorFewer = 0;   ///< seeds on which the first ends with fewer actor units
+  std::size_t actorTies = 0;    ///< ... with as many
+  std::size_t criticFewer = 0;  ///< the same for the critic
+  std::size_t criticTies = 0;
+  MeanSd actorDifference;  ///< first - second, per seed, at each run's last trial
+  MeanSd criticDifference;
+  double actorT = std::numeric_limits<double>::quiet_NaN();  ///< mean / (sd / sqrt(n))
+  double criticT = std::numeric_limits<double>::quiet_NaN();
+};
+
+namespace detail {
+
+/// The paired t statistic of per-seed differences (NaN below 2 seeds or at sd 0).
+[[nodiscard]] inline double pairedT(const MeanSd& d) {
+  if (d.n < 2 || !(d.sd > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+  return d.mean / (d.sd / std::sqrt(static_cast<double>(d.n)));
+}
+
+}  // namespace detail
+
+/// Every pair of methods of the same task, compared seed by seed.
+[[nodiscard]] inline std::vector<PairedComparison> comparePairs(
+    const std::vector<RunFolder>& runs) {
+  const auto groups = detail::groupByMethod(runs);
+  std::vector<PairedComparison> out;
+  for (std::size_t i = 0; i < groups.size(); ++i)
+    for (std::size_t j = i + 1; j < groups.size(); ++j) {
+      if (groups[i].front()->task != groups[j].front()->task) continue;
+      PairedComparison c;
+      c.task = groups[i].front()->task;
+      c.first = methodLabel(groups[i].front()->method);
+      c.second = methodLabel(groups[j].front()->method);
+      std::vector<double> actor, critic;
+      for (const RunFolder* a : groups[i]) {
+        if (!a->seed || a->trial.empty()) continue;
+        for (const RunFolder* b : groups[j]) {
+          if (b->seed != a->seed || b->trial.empty()) continue;
+          actor.push_back(a->actorUnits.back() - b->actorUnits.back());
+          critic.push_back(a->criticUnits.back() - b->criticUnits.back());
+          c.actorFewer += actor.back() < 0.0;
+          c.actorTies += actor.back() == 0.0;
+          c.criticFewer += critic.back() < 0.0;
+          c.criticTies += critic.back() == 0.0;
+          break;
+        }
+      }
+      c.seeds = actor.size();
+      c.actorDifference = meanSd(actor);
+      c.criticDifference = meanSd(critic);
+      c.actorT = detail::pairedT(c.actorDifference);
+      c.criticT = detail::pairedT(c.criticDifference);
+      out.push_back(std::move(c));
+    }
   return out;
 }
 
@@ -125,8 +233,9 @@ namespace detail {
 
 }  // namespace detail
 
-/// The aggregate as a JSON document: {"methods": [ {...}, ... ]}.
-[[nodiscard]] inline std::string summaryJson(const std::vector<MethodSummary>& all) {
+/// The aggregate as a JSON document: {"methods": [ {...}, ... ], "paired": [ {...}, ... ]}.
+[[nodiscard]] inline std::string summaryJson(const std::vector<MethodSummary>& all,
+                                             const std::vector<PairedComparison>& pairs = {}) {
   using detail::jsonMeanSd;
   using detail::jsonNumber;
   std::ostringstream o;
@@ -145,20 +254,43 @@ namespace detail {
     o << "      \"succeeded\": " << s.succeeded << ",\n";
     o << "      \"first_success_trial\": {\"median\": " << jsonNumber(s.firstSuccessMedian)
       << ", \"min\": " << jsonNumber(s.firstSuccessMin)
-      << ", \"max\": " << jsonNumber(s.firstSuccessMax) << "},\n";
+      << ", \"max\": " << jsonNumber(s.firstSuccessMax)
+      << ", \"median_all\": " << jsonNumber(s.firstSuccessMedianAll) << "},\n";
     o << "      \"trials\": " << jsonMeanSd(s.trials) << ",\n";
+    o << "      \"successes\": " << jsonMeanSd(s.successes) << ",\n";
+    if (s.unitsAtTrial)
+      o << "      \"units_at_trial\": {\"trial\": " << *s.unitsAtTrial
+        << ", \"actor\": " << jsonMeanSd(s.actorUnitsAt)
+        << ", \"critic\": " << jsonMeanSd(s.criticUnitsAt) << "},\n";
     o << "      \"actor_units_last\": " << jsonMeanSd(s.actorUnits) << ",\n";
     o << "      \"critic_units_last\": " << jsonMeanSd(s.criticUnits) << ",\n";
     o << "      \"success_rate_last_100\": " << jsonMeanSd(s.successRateLast100) << ",\n";
     o << "      \"eval_mean_return\": " << jsonMeanSd(s.evalMeanReturn) << "\n";
     o << "    }";
   }
-  o << "\n  ]\n}\n";
+  o << "\n  ],\n  \"paired\": [";
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const PairedComparison& c = pairs[i];
+    o << (i ? ",\n" : "\n") << "    {\"task\": " << JsonValue::quote(c.task)
+      << ", \"first\": " << JsonValue::quote(c.first)
+      << ", \"second\": " << JsonValue::quote(c.second) << ", \"seeds\": " << c.seeds << ",\n"
+      << "     \"actor\": {\"fewer\": " << c.actorFewer << ", \"ties\": " << c.actorTies
+      << ", \"difference\": " << jsonMeanSd(c.actorDifference)
+      << ", \"t\": " << jsonNumber(c.actorT) << "},\n"
+      << "     \"critic\": {\"fewer\": " << c.criticFewer << ", \"ties\": " << c.criticTies
+      << ", \"difference\": " << jsonMeanSd(c.criticDifference)
+      << ", \"t\": " << jsonNumber(c.criticT) << "}}";
+  }
+  o << (pairs.empty() ? "]\n}\n" : "\n  ]\n}\n");
   return o.str();
 }
 
-/// The aggregate as a fixed-width text table, one row per (task, method).
-[[nodiscard]] inline std::string summaryTable(const std::vector<MethodSummary>& all) {
+/// The aggregate as a fixed-width text table, one row per (task, method),
+/// followed by a line per method for the numbers that do not fit (first
+/// success over all seeds, successful trials, units at the asked trial) and
+/// a line per paired comparison.
+[[nodiscard]] inline std::string summaryTable(const std::vector<MethodSummary>& all,
+                                              const std::vector<PairedComparison>& pairs = {}) {
   using detail::fixed;
   std::ostringstream o;
   char line[512];
@@ -179,6 +311,26 @@ namespace detail {
                   critic.c_str(), rate.c_str());
     o << line;
   }
+  auto meanSdText = [](const MeanSd& m) { return fixed(m.mean, 2) + " +- " + fixed(m.sd, 2); };
+  o << "\n";
+  for (const MethodSummary& s : all) {
+    o << s.task << " " << s.label << ": first success, median over all seeds (none = later than "
+      << "every trial) "
+      << (std::isinf(s.firstSuccessMedianAll) ? std::string("none")
+                                              : fixed(s.firstSuccessMedianAll, 1))
+      << "; successful trials per run " << meanSdText(s.successes);
+    if (s.unitsAtTrial)
+      o << "; at trial " << *s.unitsAtTrial << " (" << s.actorUnitsAt.n << " runs) actor units "
+        << meanSdText(s.actorUnitsAt) << ", critic units " << meanSdText(s.criticUnitsAt);
+    o << "\n";
+  }
+  for (const PairedComparison& c : pairs)
+    o << c.task << " " << c.first << " vs " << c.second << ", paired by seed (" << c.seeds
+      << " seeds): actor units fewer on " << c.actorFewer << ", as many on " << c.actorTies
+      << ", difference " << meanSdText(c.actorDifference) << " (t " << fixed(c.actorT, 2)
+      << "); critic units fewer on " << c.criticFewer << ", as many on " << c.criticTies
+      << ", difference " << meanSdText(c.criticDifference) << " (t " << fixed(c.criticT, 2)
+      << ")\n";
   return o.str();
 }
 

@@ -61,7 +61,21 @@ TEST_CASE("aegsbfn-aggregate on the fixture writes the aggregate JSON and table"
   CHECK(m[1].find("critic_units_last")->find("sd")->number() == Approx(2));
   CHECK(m[0].find("success_rate_last_100")->find("mean")->number() == Approx(0.5));
   const std::string table = readFile(dir.path() / "agg.txt");
-  CHECK_THAT(table, Contains("16.0 / 11 / 21") && Contains("12.00 +- 2.00"));
+  CHECK_THAT(table, Contains("16.0 / 11 / 21") && Contains("12.00 +- 2.00") &&
+                        Contains("AE-GSBFN vs A-GSBFN, paired by seed (3 seeds)"));
+  CHECK(j.find("paired")->array().size() == 1);
+  CHECK_FALSE(m[0].find("units_at_trial"));
+
+  const auto at = runCommand(std::string(AEGSBFN_AGGREGATE_EXE) + " " + quoted(fixtureRuns()) +
+                                 " --units-at 30 --out " + quoted(out),
+                             dir.path());
+  REQUIRE(at.exitCode == 0);
+  CHECK_THAT(at.output, Contains("at trial 30 (3 runs) actor units 12.00 +- 2.00"));
+  const auto bad = runCommand(std::string(AEGSBFN_AGGREGATE_EXE) + " " + quoted(fixtureRuns()) +
+                                  " --units-at 0 --out " + quoted(out),
+                              dir.path());
+  CHECK(bad.exitCode != 0);
+  CHECK_THAT(bad.output, Contains("--units-at"));
 }
 
 TEST_CASE("aegsbfn-plot on the fixture writes valid SVG figures with the expected series",

@@ -171,6 +171,75 @@ TEST_CASE("Aggregate numbers equal the values derived by hand from the fixture",
                         Contains("26.5 / 25 / 28") && Contains("23.00 +- 3.61"));
 }
 
+TEST_CASE("Aggregate: successes, median over all seeds, units at a trial, paired comparison",
+          "[tools][aggregate]") {
+  const auto runs = findRunFolders(fixtureRuns());
+  const auto summary = summarizeMethods(runs, 100, 30);
+  REQUIRE(summary.size() == 2);
+  // AE: first successes 11, 16, 21, then every trial: 20, 15, 10 successes.
+  CHECK(summary[0].firstSuccessMedianAll == 16);
+  CHECK(summary[0].successes.mean == Approx(15));
+  CHECK(summary[0].successes.sd == Approx(5));
+  // A: 25, never, 28 (successes 6, 0, 2): the seed without one counts as
+  // later than any trial, so the median over all three is 28.
+  CHECK(summary[1].firstSuccessMedianAll == 28);
+  CHECK(summary[1].successes.mean == Approx(8.0 / 3.0));
+  // Trial 30 is every run's last: the same numbers as the last row.
+  CHECK(summary[0].unitsAtTrial == 30);
+  CHECK(summary[0].actorUnitsAt.mean == summary[0].actorUnits.mean);
+  CHECK(summary[1].criticUnitsAt.sd == summary[1].criticUnits.sd);
+  CHECK(summary[1].actorUnitsAt.n == 3);
+  // A trial no run reached: no runs, no numbers.
+  const auto beyond = summarizeMethods(runs, 100, 31);
+  CHECK(beyond[0].actorUnitsAt.n == 0);
+  CHECK(std::isnan(beyond[0].actorUnitsAt.mean));
+  CHECK_FALSE(summarizeMethods(runs)[0].unitsAtTrial);
+
+  // Seed by seed: actor AE 10, 12, 14 vs A 20, 22, 27 (differences -10,
+  // -10, -13: mean -11, sd sqrt(3), t -11); critic 9, 12, 15 vs 18, 20, 22
+  // (-9, -8, -7: mean -8, sd 1, t -8 sqrt(3)).
+  const auto pairs = comparePairs(runs);
+  REQUIRE(pairs.size() == 1);
+  const PairedComparison& c = pairs[0];
+  CHECK(c.first == "AE-GSBFN");
+  CHECK(c.second == "A-GSBFN");
+  CHECK(c.seeds == 3);
+  CHECK(c.actorFewer == 3);
+  CHECK(c.actorTies == 0);
+  CHECK(c.actorDifference.mean == Approx(-11));
+  CHECK(c.actorDifference.sd == Approx(std::sqrt(3.0)));
+  CHECK(c.actorT == Approx(-11));
+  CHECK(c.criticFewer == 3);
+  CHECK(c.criticDifference.mean == Approx(-8));
+  CHECK(c.criticT == Approx(-8 * std::sqrt(3.0)));
+
+  // A method alone is compared with nothing; a seed only one method has is
+  // left out.
+  std::vector<RunFolder> aeAndOneA(runs.begin(), runs.begin() + 4);  // AE 0-2, A seed 0
+  CHECK(comparePairs(std::vector<RunFolder>(runs.begin(), runs.begin() + 3)).empty());
+  const auto one = comparePairs(aeAndOneA);
+  REQUIRE(one.size() == 1);
+  CHECK(one[0].seeds == 1);
+  CHECK(one[0].actorDifference.mean == Approx(-10));
+  CHECK(std::isnan(one[0].actorT));  // one seed: no spread, no t
+
+  const JsonValue j = JsonValue::parse(summaryJson(summary, pairs), "aggregate.json");
+  const auto& methods = j.find("methods")->array();
+  CHECK(methods[1].find("first_success_trial")->find("median_all")->number() == 28);
+  CHECK(methods[0].find("successes")->find("mean")->number() == Approx(15));
+  CHECK(methods[0].find("units_at_trial")->find("trial")->number() == 30);
+  const auto& paired = j.find("paired")->array();
+  REQUIRE(paired.size() == 1);
+  CHECK(paired[0].find("actor")->find("fewer")->number() == 3);
+  CHECK(paired[0].find("critic")->find("t")->number() == Approx(-8 * std::sqrt(3.0)));
+  CHECK(JsonValue::parse(summaryJson(summary), "no-pairs.json").find("paired")->array().empty());
+  CHECK_THAT(summaryTable(summary, pairs),
+             Contains("AE-GSBFN vs A-GSBFN, paired by seed (3 seeds): actor units fewer on 3") &&
+                 Contains("difference -11.00 +- 1.73 (t -11.00)") &&
+                 Contains("median over all seeds (none = later than every trial) 28.0") &&
+                 Contains("at trial 30 (3 runs) actor units 23.00 +- 3.61"));
+}
+
 TEST_CASE("Malformed run files fail naming the file and line", "[tools][runs]") {
   ScratchDir dir("malformed");
   const std::string head =
