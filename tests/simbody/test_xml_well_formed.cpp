@@ -99,6 +99,8 @@ TEST_CASE("checkXmlWellFormed: each kind of damage is reported with its line and
       {"", "line 1, column 1", "there is no root element"},
       {"  \n <!-- c -->", "line 2, column 12", "there is no root element"},
       {"<?xml ", "line 1, column 1", "the XML declaration is not closed by '?>'"},
+      {"<?xml", "line 1, column 1", "the XML declaration is not closed by '?>'"},
+      {"<?xml?><a/>", "line 1, column 1", "the XML declaration has no version"},
       {"<?xml version=\"1.0?> x\" i", "line 1, column 7",  // a quote running past '?>'
        "version must be \"1.\" and digits, got \"1.0?> x\""},
       {"<?xml version=\"1.0\" encoding=\"UTF-8\" version=\"1.0\"?><a/>", "line 1, column 38",
@@ -119,6 +121,8 @@ TEST_CASE("checkXmlWellFormed: each kind of damage is reported with its line and
       {"<a/>tail", "line 1, column 5", "may follow the root element, got 't'"},
       {"<a>\n  <b>\n</a>", "line 3, column 1", "</a> closes <b>"},
       {"<a>\n<b>", "line 2, column 1", "<b> is never closed"},
+      {"<robot name=\"r\">\n <link name=\"a\">\n  <inertial>\n  </link>\n</robot>\n",
+       "line 4, column 3", "</link> closes <inertial>"},  // docs/model.md's example
       {"<a></a >", "line 1, column 7", "expected '>' right after </a, got ' '"},
       {"< a/>", "line 1, column 2", "expected an element name right after '<', got ' '"},
       {"<1a/>", "line 1, column 2", "got '1'"},
