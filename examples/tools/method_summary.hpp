@@ -72,8 +72,8 @@ namespace detail {
   std::vector<std::vector<const RunFolder*>> groups;
   for (const RunFolder& r : runs) {
     std::size_t g = 0;
-    while (g < groups.size() && !(groups[g].front()->task == r.task &&
-                                  groups[g].front()->method == r.method))
+    while (g < groups.size() &&
+           !(groups[g].front()->task == r.task && groups[g].front()->method == r.method))
       ++g;
     if (g == groups.size()) groups.emplace_back();
     groups[g].push_back(&r);
@@ -98,8 +98,7 @@ namespace detail {
     s.method = groups[g].front()->method;
     s.label = methodLabel(s.method);
     s.unitsAtTrial = unitsAtTrial;
-    std::vector<double> first, firstAll, trials, wins, actor, critic, actorAt, criticAt, rate,
-        eval;
+    std::vector<double> first, firstAll, trials, wins, actor, critic, actorAt, criticAt, rate, eval;
     for (const RunFolder* r : groups[g]) {
       ++s.runs;
       if (r->seed) s.seeds.push_back(*r->seed);
@@ -150,9 +149,9 @@ namespace detail {
 /// Two methods of one task compared seed by seed (see the file comment).
 struct PairedComparison {
   std::string task;
-  std::string first;   ///< label of the first method (in findRunFolders() order)
-  std::string second;  ///< label of the second
-  std::size_t seeds = 0;  ///< seeds both methods have, each run with trials
+  std::string first;            ///< label of the first method (in findRunFolders() order)
+  std::string second;           ///< label of the second
+  std::size_t seeds = 0;        ///< seeds both methods have, each run with trials
   std::size_t actorFewer = 0;   ///< seeds on which the first ends with fewer actor units
   std::size_t actorTies = 0;    ///< ... with as many
   std::size_t criticFewer = 0;  ///< the same for the critic

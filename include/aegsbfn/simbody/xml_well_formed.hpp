@@ -57,8 +57,7 @@ class WellFormedScanner {
 
   void run() {
     if (t_.starts_with("\xEF\xBB\xBF")) p_ = 3;
-    if (lookingAt("<?xml") &&
-        (p_ + 5 == t_.size() || isSpace(t_[p_ + 5]) || t_[p_ + 5] == '?'))
+    if (lookingAt("<?xml") && (p_ + 5 == t_.size() || isSpace(t_[p_ + 5]) || t_[p_ + 5] == '?'))
       declaration();
     misc();
     if (atEnd()) fail(p_, "there is no root element");
