@@ -1,7 +1,7 @@
 # aegsbfn-standup --config examples/standup/presets/lean-slow.yaml
 #
-# (Superseded: the program's defaults since the fifth session stand up on
-# 18 of 20 seeds; docs/reproducing.md, "Fifth session".)
+# (Superseded: the program's defaults stand up on 19 of 20 seeds;
+# docs/reproducing.md, "Sixth session".)
 #
 # The first setting with which the learner stood up and kept its balance on
 # this model, on 3 of 20 seeds within 3000 trials (seeds 0, 1, 11: first
