@@ -291,14 +291,19 @@ class WellFormedScanner {
     p_ += 2;
   }
 
+  /// A comment at p_ ("<!--").
+  void comment() {
+    const std::size_t at = p_;
+    p_ += 4;
+    until("-->", at, "the comment");
+  }
+
   /// Comments, processing instructions and white space.
   void misc() {
     while (true) {
       skipSpace();
       if (lookingAt("<!--")) {
-        const std::size_t at = p_;
-        p_ += 4;
-        until("-->", at, "the comment");
+        comment();
       } else if (lookingAt("<?")) {
         processingInstruction();
       } else if (lookingAt("<!DOCTYPE")) {
@@ -330,8 +335,7 @@ class WellFormedScanner {
         ++p_;
         open.pop_back();
       } else if (lookingAt("<!--")) {
-        p_ += 4;
-        until("-->", at, "the comment");
+        comment();
       } else if (lookingAt("<![CDATA[")) {
         p_ += 9;
         until("]]>", at, "the CDATA section");
