@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "aegsbfn/simbody/urdf_reader.hpp"
 #include "aegsbfn/simbody/xml_well_formed.hpp"
@@ -182,7 +183,7 @@ TEST_CASE("checkXmlWellFormed: whatever it accepts, SimTK::Xml parses", "[urdf][
   for (std::size_t k = 0; k < doc.size(); ++k) {
     check(doc.substr(0, k) + doc.substr(k + 1));
     check(doc.substr(0, k));  // every prefix: a file cut short
-    for (char c : std::string("<>/?!-=\"'& \n[]x;\xA9", 19)) {
+    for (char c : std::string_view("<>/?!-=\"'& \n[]x;\xA9\0", 18)) {  // 17 bytes and a NUL
       std::string mutant = doc;
       mutant[k] = c;
       check(mutant);
