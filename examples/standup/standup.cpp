@@ -9,10 +9,11 @@
 // does not give is ours, chosen so that this model can stand up (each
 // choice measured, docs/reproducing.md "Fifth session" and "Sixth
 // session"): a leaned seated start pressed onto the seat (the knee target
-// 0.05 rad more flexed than the posture), servo kp 100 N m/rad, targets kept from passing the upright stance
-// (hip <= 0, ankle <= -0.04 rad), and low-pass Gaussian noise (Morimoto &
-// Doya; sigma 0.3 pre-squash, tau 0.1 s) scaled down where the critic's
-// value is high (value_scaled_low_pass_noise.hpp).
+// 0.05 rad more flexed than the posture), servo kp 100 N m/rad, targets
+// kept from passing the upright stance (hip <= 0, ankle <= -0.04 rad), and
+// low-pass Gaussian noise (Morimoto & Doya; sigma 0.3 pre-squash, tau
+// 0.1 s) scaled down where the critic's value is high
+// (value_scaled_low_pass_noise.hpp).
 // presets/paper-model.yaml restores the earlier defaults (the plain plant,
 // feet drawn back, sigma 1.0 unscaled noise).
 // Task parameters and their readings: docs/standup.md.

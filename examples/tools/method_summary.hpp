@@ -81,6 +81,12 @@ namespace detail {
   return groups;
 }
 
+/// The paired t statistic of per-seed differences (NaN below 2 seeds or at sd 0).
+[[nodiscard]] inline double pairedT(const MeanSd& d) {
+  if (d.n < 2 || !(d.sd > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+  return d.mean / (d.sd / std::sqrt(static_cast<double>(d.n)));
+}
+
 }  // namespace detail
 
 /// Groups runs by (task, method), in the order of findRunFolders().
@@ -162,16 +168,6 @@ struct PairedComparison {
   double criticT = std::numeric_limits<double>::quiet_NaN();
 };
 
-namespace detail {
-
-/// The paired t statistic of per-seed differences (NaN below 2 seeds or at sd 0).
-[[nodiscard]] inline double pairedT(const MeanSd& d) {
-  if (d.n < 2 || !(d.sd > 0.0)) return std::numeric_limits<double>::quiet_NaN();
-  return d.mean / (d.sd / std::sqrt(static_cast<double>(d.n)));
-}
-
-}  // namespace detail
-
 /// Every pair of methods of the same task, compared seed by seed.
 [[nodiscard]] inline std::vector<PairedComparison> comparePairs(
     const std::vector<RunFolder>& runs) {
@@ -228,6 +224,10 @@ namespace detail {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
   return buf;
+}
+
+[[nodiscard]] inline std::string fixedMeanSd(const MeanSd& m, int digits) {
+  return fixed(m.mean, digits) + " +- " + fixed(m.sd, digits);
 }
 
 }  // namespace detail
@@ -291,6 +291,7 @@ namespace detail {
 [[nodiscard]] inline std::string summaryTable(const std::vector<MethodSummary>& all,
                                               const std::vector<PairedComparison>& pairs = {}) {
   using detail::fixed;
+  using detail::fixedMeanSd;
   std::ostringstream o;
   char line[512];
   std::snprintf(line, sizeof line, "%-10s %-18s %5s %9s %26s %17s %17s %15s\n", "task", "method",
@@ -300,35 +301,33 @@ namespace detail {
   for (const MethodSummary& s : all) {
     const std::string firsts = fixed(s.firstSuccessMedian, 1) + " / " +
                                fixed(s.firstSuccessMin, 0) + " / " + fixed(s.firstSuccessMax, 0);
-    const std::string actor = fixed(s.actorUnits.mean, 2) + " +- " + fixed(s.actorUnits.sd, 2);
-    const std::string critic = fixed(s.criticUnits.mean, 2) + " +- " + fixed(s.criticUnits.sd, 2);
-    const std::string rate =
-        fixed(s.successRateLast100.mean, 3) + " +- " + fixed(s.successRateLast100.sd, 3);
+    const std::string actor = fixedMeanSd(s.actorUnits, 2);
+    const std::string critic = fixedMeanSd(s.criticUnits, 2);
+    const std::string rate = fixedMeanSd(s.successRateLast100, 3);
     const std::string succ = concat(s.succeeded, "/", s.runs);
     std::snprintf(line, sizeof line, "%-10s %-18s %5zu %9s %26s %17s %17s %15s\n", s.task.c_str(),
                   s.label.c_str(), s.runs, succ.c_str(), firsts.c_str(), actor.c_str(),
                   critic.c_str(), rate.c_str());
     o << line;
   }
-  auto meanSdText = [](const MeanSd& m) { return fixed(m.mean, 2) + " +- " + fixed(m.sd, 2); };
   o << "\n";
   for (const MethodSummary& s : all) {
     o << s.task << " " << s.label << ": first success, median over all seeds (none = later than "
       << "every trial) "
       << (std::isinf(s.firstSuccessMedianAll) ? std::string("none")
                                               : fixed(s.firstSuccessMedianAll, 1))
-      << "; successful trials per run " << meanSdText(s.successes);
+      << "; successful trials per run " << fixedMeanSd(s.successes, 2);
     if (s.unitsAtTrial)
       o << "; at trial " << *s.unitsAtTrial << " (" << s.actorUnitsAt.n << " runs) actor units "
-        << meanSdText(s.actorUnitsAt) << ", critic units " << meanSdText(s.criticUnitsAt);
+        << fixedMeanSd(s.actorUnitsAt, 2) << ", critic units " << fixedMeanSd(s.criticUnitsAt, 2);
     o << "\n";
   }
   for (const PairedComparison& c : pairs)
     o << c.task << " " << c.first << " vs " << c.second << ", paired by seed (" << c.seeds
       << " seeds): actor units fewer on " << c.actorFewer << ", as many on " << c.actorTies
-      << ", difference " << meanSdText(c.actorDifference) << " (t " << fixed(c.actorT, 2)
+      << ", difference " << fixedMeanSd(c.actorDifference, 2) << " (t " << fixed(c.actorT, 2)
       << "); critic units fewer on " << c.criticFewer << ", as many on " << c.criticTies
-      << ", difference " << meanSdText(c.criticDifference) << " (t " << fixed(c.criticT, 2)
+      << ", difference " << fixedMeanSd(c.criticDifference, 2) << " (t " << fixed(c.criticT, 2)
       << ")\n";
   return o.str();
 }
