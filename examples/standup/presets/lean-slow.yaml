@@ -1,15 +1,14 @@
 # aegsbfn-standup --config examples/standup/presets/lean-slow.yaml
 #
-# (Superseded: the program's defaults stand up on 19 of 20 seeds;
-# docs/reproducing.md, "Sixth session".)
-#
-# The first setting with which the learner stood up and kept its balance on
-# this model, on 3 of 20 seeds within 3000 trials (seeds 0, 1, 11: first
-# successes at trials 2824, 2184, 2444); A-GSBFN 0 of 20 seeds, with about
-# twice the actor units (251 vs 128 on average). Per seed and the A-GSBFN
-# comparison: docs/reproducing.md, "Third session" and "Fourth session". The paper's learner and parameters (gamma 0.9, alpha
-# 0.1, beta 0.02, lambda 0.6, the paper's growth parameters) with four
-# changes, none of them the paper's:
+# A leaned start with the plant's own servo gains and full target range: it
+# stands up and keeps its balance on 3 of 20 seeds within 3000 trials
+# (seeds 0, 1, 11: first successes at trials 2824, 2184, 2444); A-GSBFN on
+# 0 of 20, with about twice the actor units (251 vs 128 on average). The
+# program's defaults do better (19 of 20). Per seed, the commands and the
+# variants of this preset: docs/reproducing.md, "Presets and variants".
+# The paper's learner and parameters (gamma 0.9, alpha 0.1, beta 0.02,
+# lambda 0.6, the paper's growth parameters) with four changes, none of
+# them the paper's:
 # - a leaned seated start: hip -2.0 rad, knee 110 deg, ankle -0.44 rad (the
 #   scripted stand-up's first second done; it sits still with constant
 #   targets);
@@ -24,13 +23,13 @@
 agent:
   u_max: [0.04363323129985824]
 task:
-  servo_kp: [40, 40, 30]   # the plant's gains and full target range (the
-  servo_kd: [1, 1, 0.5]     # defaults when this preset was measured)
+  servo_kp: [40, 40, 30]   # the plant's gains and full target range
+  servo_kd: [1, 1, 0.5]
   target_lower: []
   target_upper: []
   u_max: 0.04363323129985824
   start_angles: [-2.0, 1.9198622, -0.44]
-  start_target_offset: [0, 0, 0]   # (the offset came later: targets = posture)
+  start_target_offset: [0, 0, 0]   # targets = the start posture
 noise:
   sigma: 0.6
   v0: -6

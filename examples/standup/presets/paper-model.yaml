@@ -1,19 +1,18 @@
 # aegsbfn-standup --config examples/standup/presets/paper-model.yaml
 #
-# The defaults of aegsbfn-standup before the fifth session: the paper's
-# learner and parameters on the plain model, i.e. everything the chapter
-# leaves open set as simply as possible:
+# The plain model: the paper's learner and parameters with everything the
+# chapter leaves open set as simply as possible (StandUpParams{}):
 # - the plant's own servo gains (kp 40 / 40 / 30 N m/rad, kd 1 / 1 / 0.5 for
 #   the lumped hip, knee and ankle pairs) and the full joint ranges;
 # - the seated start with the feet drawn back (hip -90 deg, knee 110 deg,
-#   ankle -20 deg), trunk upright;
+#   ankle -20 deg), trunk upright, targets equal to the posture;
 # - low-pass Gaussian noise sigma 1.0 (pre-squash), tau 0.1 s, not scaled.
 # With it neither method stands up on this model: 0 of 20 seeds each within
 # 3000 trials; actor units at trial 3000 AE-GSBFN 859 +- 311 vs A-GSBFN
-# 1382 +- 296 (docs/reproducing.md, "Fourth session").
+# 1382 +- 296 (docs/reproducing.md, "Presets and variants").
 task:
   start_angles: [-1.5707963267948966, 1.9198621771937625, -0.3490658503988659]
-  start_target_offset: [0, 0, 0]   # (the offset came later: targets = posture)
+  start_target_offset: [0, 0, 0]   # targets = the start posture
   servo_kp: [40, 40, 30]
   servo_kd: [1, 1, 0.5]
   target_lower: []
