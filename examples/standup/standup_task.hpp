@@ -1,5 +1,5 @@
 // examples/standup/standup_task.hpp - StandUpTask, the paper's first
-// experiment (Kanoh & Itoh 2007, §4.1; ALGORITHM.md §5): the sagittal HOAP-1
+// experiment (Kanoh & Itoh 2007, §4.1; docs/standup.md): the sagittal HOAP-1
 // plant (aegsbfn::SagittalHumanoid) seated on the chair learns to stand up.
 //
 // State (8-D, rad and rad/s): s = (hip pitch, its rate, knee, its rate,
@@ -152,7 +152,7 @@ struct StandUpParams {
   double balanceSeconds = 2.0;    ///< s standing on the feet alone before the end
   /// Servo gains of the lumped leg pairs (hip, knee, ankle pitch): kp in
   /// N m/rad, kd in N m s/rad. The defaults are the plant's
-  /// (SagittalHumanoidOptions::defaultPlantOptions, SIMBODY-NOTES.md).
+  /// (SagittalHumanoidOptions::defaultPlantOptions, docs/simulation.md).
   std::vector<double> servoKp{40.0, 40.0, 30.0};
   std::vector<double> servoKd{1.0, 1.0, 0.5};
   /// Range of the servo targets (hip, knee, ankle pitch), rad: after adding

@@ -1,5 +1,5 @@
 // figures.hpp - the figures of the stand-up experiment built from run
-// folders (ALGORITHM.md §5): units vs trial (the paper's Fig. 9), success
+// folders (docs/reproducing.md): units vs trial (the paper's Fig. 9), success
 // rate and return vs trial, chest height over time in successful trials
 // (Figs. 10-11) and stick-figure snapshots (Fig. 7). No paper equation.
 //

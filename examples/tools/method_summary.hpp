@@ -1,6 +1,6 @@
 // method_summary.hpp - MethodSummary, the aggregate of all seeds of one
 // method of one task (the numbers the paper reports for its 20 repetitions,
-// ALGORITHM.md §5: first successful trial, actor/critic units at the end,
+// docs/reproducing.md: first successful trial, actor/critic units at the end,
 // AE-GSBFN vs A-GSBFN), and its JSON and plain-text renderings.
 // No paper equation.
 //

@@ -2,7 +2,7 @@
 // back from its folder: monitor.csv (one row per trial), summary.json when
 // present, and the trajectory CSVs beside them. No paper equation; this is
 // the input of the aggregation and the figures of the stand-up experiment
-// (ALGORITHM.md §5, Figs. 7 and 9-11).
+// (docs/reproducing.md, the paper's Figs. 7 and 9-11).
 //
 // monitor.csv: a '#' line holding a JSON object (Stable-Baselines3 Monitor
 // header; "env_id" names the task), then a header with at least the columns

@@ -2,7 +2,7 @@
 // from one trajectory row (joint angles, trunk pitch, base position), as in
 // the paper's Fig. 7 (snapshots of the stand-up motion). No paper equation;
 // planar forward kinematics of the lumped four-segment model of
-// hoap1-data.md §10.4.
+// models/hoap1/README.md, "The sagittal lumped model".
 //
 // Assumptions (defaults are the HOAP-1 sagittal stand-up model, all in m and
 // rad): x forward, z up; every pitch angle is a rotation about +y, so a

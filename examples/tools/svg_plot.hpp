@@ -2,8 +2,8 @@
 // 1.1 with no dependency: title, axes with ticks and labels, legend, lines
 // (polylines), shaded bands (mean +- sd), dashed reference lines and text
 // labels placed in data coordinates; an equal-aspect mode draws stick
-// figures to scale. No paper equation; it draws the figures of ALGORITHM.md
-// §5 (the paper's Figs. 7 and 9-11).
+// figures to scale. No paper equation; it draws the figures of
+// docs/reproducing.md (the paper's Figs. 7 and 9-11).
 //
 // Output structure (relied on by the tests and by anyone post-processing the
 // figures): the root <svg> has a viewBox and a <title>; every series is one

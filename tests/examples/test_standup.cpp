@@ -804,7 +804,7 @@ TEST_CASE("aegsbfn-standup-runs: one folder per (seed, method), seed-major, a re
 
 // The learning outcome of the program's defaults, short: over 1000 trials
 // AE-GSBFN learns to rise. In the 20-seed sweep of these defaults (g++ 12
-// -O3, runs/loaded-20 of docs/reproducing.md "Fifth session") the mean
+// -O3, docs/reproducing.md "The defaults") the mean
 // highest chest of trials 901-1000 exceeded that of trials 1-100 by 0.052 m
 // on average over seeds 0-9 (0.002 to 0.088 per seed; 0.052 over seeds
 // 0-3); another compiler's rounding gives other trajectories, so the test

@@ -1,6 +1,6 @@
 // AGsbfnGrowth and the allocation criterion (paper eq. 10), pinned step by
 // step: both sides of each threshold, a NaN TD signal, the first unit, the
-// unit cap, and the log-domain decision of RELIABILITY L2.
+// unit cap, and the log-domain decision (docs/growth.md).
 #include <catch2/catch.hpp>
 
 #include <cmath>

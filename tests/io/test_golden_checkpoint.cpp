@@ -1,7 +1,7 @@
 // The golden files in tests/data/checkpoints/ were written once by
 // make_golden_checkpoints (this folder) and are committed; every later
-// version of the library must keep loading them (RELIABILITY.md,
-// checkpoints item 9). Beside each file, <name>.expected holds seeded states
+// version of the library must keep loading them (docs/checkpoints.md).
+// Beside each file, <name>.expected holds seeded states
 // and the outputs the saved model gave for them.
 #include <catch2/catch.hpp>
 

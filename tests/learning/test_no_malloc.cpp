@@ -1,5 +1,5 @@
 // act + learn on fixed dimensions allocates no heap memory unless a unit is
-// added beyond the reserved capacity (DESIGN.md, STYLE.md item 7).
+// added beyond the reserved capacity (docs/learning.md).
 //
 // Two detectors: Eigen's EIGEN_RUNTIME_NO_MALLOC check, turned into an
 // exception here (eigen_assert is redefined before Eigen is included, and the

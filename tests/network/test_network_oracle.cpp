@@ -102,7 +102,7 @@ TEMPLATE_LIST_TEST_CASE("far from every centre b stays finite and the nearest un
   const Index n = TestType::runtimeStateDim;
   RandomStream rng(testSeed(0x5eed0002));
   // For float the sum and the nearest weight are held to float's tolerance;
-  // for double to RELIABILITY L1's 1e-12.
+  // for double to 1e-12 (docs/network.md).
   const double tol = std::is_same_v<Scalar, double> ? 1e-12 : Tolerance<float>::absolute;
   for (int trial = 0; trial < 20; ++trial) {
     const bool full = trial % 2 == 1;

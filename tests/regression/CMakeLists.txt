@@ -2,7 +2,7 @@
 #  * test_fuzz_replay: every fuzz seed and crash input of tests/fuzz/ through
 #    the harnesses' entry points (needs Simbody for the URDF reader, yaml-cpp
 #    and CLI11 for the config loader of examples/common/);
-#  * finite_math_guard*: RELIABILITY.md S17, the library refuses to compile
+#  * finite_math_guard*: docs/testing.md, the library refuses to compile
 #    with -ffast-math / -ffinite-math-only, with its message.
 if(TARGET aegsbfn::simbody)
   find_package(yaml-cpp REQUIRED)

@@ -1,7 +1,7 @@
 // Replays every seed (tests/fuzz/corpus/<harness>/) and every crash input the
 // fuzzers found (tests/fuzz/regression/<harness>/) through the libFuzzer
 // harnesses' own entry points, under the normal compiler (g++ in CI, also in
-// the ASan+UBSan build). RELIABILITY.md, checkpoints item 12.
+// the ASan+UBSan build). docs/testing.md, "Fuzzers".
 #include <catch2/catch.hpp>
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 // Specification of models/hoap1/hoap1.urdf and chair.urdf, read through
-// aegsbfn::readUrdf: the totals issue 4 asks for (mass, standing height, hip
+// aegsbfn::readUrdf: the required totals (mass, standing height, hip
 // height, 20 joints with their limits), an independent COM cross-check
-// against hoap1-data.md, check_urdf, and the chair plus the seated start
+// against the figure derived by hand, check_urdf, and the chair plus the seated start
 // posture documented in models/hoap1/README.md.
 #include <catch2/catch.hpp>
 
@@ -86,7 +86,7 @@ TEST_CASE("hoap1.urdf: total mass is inside 5.9-6.0 kg and is the S1 set scaled 
   INFO("total mass " << m.totalMass());
   CHECK(m.totalMass() >= 5.9);
   CHECK(m.totalMass() <= 6.0);
-  // Lumped S1 segment masses (hoap1-data.md 2.2) times the documented factor.
+  // Lumped S1 segment masses (models/hoap1/README.md) times the documented factor.
   const double f = 1.019;
   auto mass = [&](const char* link) { return m.findLink(link)->inertial->mass; };
   CHECK(mass("base_link") == Approx(2.3674 * f).epsilon(1e-4));
@@ -134,8 +134,8 @@ TEST_CASE("hoap1.urdf: standing height 0.48 m and hip height 0.237 m in the zero
         Approx(-0.0195).margin(1e-12));
 }
 
-TEST_CASE("hoap1.urdf: standing COM with arms hanging matches hoap1-data.md 2.2", "[urdf][hoap1]") {
-  // The data note derived (-0.009, 0, 0.248) m relative to the ankles/floor
+TEST_CASE("hoap1.urdf: standing COM with arms hanging as derived by hand", "[urdf][hoap1]") {
+  // Derived by hand from the S1 masses: (-0.009, 0, 0.248) m relative to the ankles/floor
   // independently (this model gives 0.2483 and -0.0091).
   const RobotModel m = aegsbfn::readUrdf(kModel);
   const auto pose =
@@ -161,7 +161,7 @@ TEST_CASE("hoap1.urdf: exactly 20 revolute joints with the documented limits", "
   };
   const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Y = Eigen::Vector3d::UnitY(),
                         Z = Eigen::Vector3d::UnitZ();
-  // hoap1-data.md 2.3 (ranges), 10.5 (peak torque by motor type).
+  // models/hoap1/README.md, "Joint limits" (ranges, peak torque by motor type).
   const std::vector<Expected> expected = {
       {"r_hip_yaw", -90, 30, 3.0, Z},         {"r_hip_roll", -30, 20, 4.5, X},
       {"r_hip_pitch", -115, 70, 3.0, Y},      {"r_knee", 0, 120, 4.5, Y},

@@ -15,7 +15,7 @@
 // Time is counted in whole control steps; "tau > T_add" means more than
 // floor(T_add/dt) steps have passed, which makes the rule exact for the
 // paper's values (T_add = 1 s at dt = 0.01 s is 100 steps).
-// Readings (ALGORITHM.md §3): tau starts at T_add + dt so the first
+// Readings (docs/algorithm.md): tau starts at T_add + dt so the first
 // allocations are not blocked; xi is reset at the start of each trial; psi
 // and tau count learning time across trials.
 //

@@ -27,7 +27,7 @@ struct AllocationCriterion {
   /// @param maxLogActivation max_i log a_i(s(t)) from the workspace.
   /// @param h the TD signal of the step. A non-finite h (NaN or Inf) never
   ///        allocates, not even the first unit: such a step is skipped by the
-  ///        learner (RELIABILITY L5) and must not change the network either.
+  ///        learner (docs/learning.md) and must not change the network either.
   template <class Scalar>
   [[nodiscard]] bool wantsUnit(Index units, Scalar maxLogActivation, Scalar h) const noexcept {
     if (!std::isfinite(double(h))) return false;

@@ -1,7 +1,7 @@
 // aegsbfn/hardware/loopback_joints.hpp - LoopbackJoints, the minimal
 // JointHardware model: commands are mirrored to the measured state. It is the
 // mock for controller tests and the "copy this" example for a new driver
-// (DESIGN.md, "Concepts"). No paper equation.
+// (docs/concepts.md, "JointHardware"). No paper equation.
 //
 // Behaviour: write() validates the command (aegsbfn::validateJointCommand,
 // including position limits if given) and stores it; advance() moves the clock

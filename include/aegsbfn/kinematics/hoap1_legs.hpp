@@ -3,7 +3,7 @@
 // §4.2, eqs. 17-19): from the pelvis to the idle foot, and from the
 // supporting foot to the pelvis.
 //
-// Frames (models/hoap1 conventions, data note §10.1-10.2): x forward, y left,
+// Frames (models/hoap1/README.md, "Conventions"): x forward, y left,
 // z up; the pelvis frame sits midway between the hip centres. Joints, proximal
 // to distal: hip yaw (z), hip roll (x), hip pitch (y), knee (y), ankle pitch
 // (y), ankle roll (x). The three hip axes meet at the hip centre (0, +-0.039, 0);
@@ -11,7 +11,7 @@
 // below the knee, and the chain's foot point is on the sole plane 0.040 m
 // below the ankle. Zero angles: leg straight and vertical. Signs: hip flexion
 // negative, knee flexion positive, ankle dorsiflexion negative; roll positive
-// moves the distal part to the robot's left. Limits from the data note §2.3.
+// moves the distal part to the robot's left. Limits: models/hoap1/README.md.
 //
 // Directions:
 //  - PelvisToFoot: base frame = pelvis, tip = sole point; q in the order
@@ -41,7 +41,7 @@ namespace aegsbfn {
 enum class LegSide { Left, Right };
 enum class LegDirection { PelvisToFoot, FootToPelvis };
 
-/// HOAP-1 leg geometry, m (data note §10.2).
+/// HOAP-1 leg geometry, m (models/hoap1/README.md, "Kinematic numbers").
 struct Hoap1LegGeometry {
   static constexpr double hipHalfWidth = 0.039;                     ///< |y| of each hip centre
   static constexpr double thigh = 0.097;                            ///< hip centre -> knee
@@ -54,7 +54,7 @@ struct Hoap1LegGeometry {
 inline constexpr std::string_view hoap1LegJointNames[6] = {"hip_yaw", "hip_roll",    "hip_pitch",
                                                            "knee",    "ankle_pitch", "ankle_roll"};
 
-/// HOAP-1 joint limits of one leg, degrees, proximal to distal (data note §2.3).
+/// HOAP-1 joint limits of one leg, degrees, proximal to distal (models/hoap1/README.md).
 struct Hoap1LegLimitsDeg {
   double lower[6];
   double upper[6];

@@ -3,7 +3,7 @@
 // Gaussian softmax network with its own growth policy, plus a noise policy
 // and the agent's random stream.
 //
-// One control step (DESIGN.md, "the data flow of one control step"):
+// One control step (docs/learning.md, "One control step"):
 //   act(s(t))      actor evaluated at s(t); critic's V(s(t)) reused from the
 //                  previous step (evaluated only when s(t) is new); n(t) drawn
 //                  from the noise policy with V(s(t)); u(t) by eq. 1.

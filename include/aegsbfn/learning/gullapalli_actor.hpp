@@ -16,8 +16,8 @@
 // The noise n(t) is given by the caller (the agent draws it from its
 // NoisePolicy); the update correlates it with the TD error: noise that led
 // to a better-than-expected outcome is built into the weights. The growth
-// policy sees h(t) = max_j |delta(t) n_j(t)| (ALGORITHM.md §2 reading for
-// several action dimensions).
+// policy sees h(t) = max_j |delta(t) n_j(t)| (the reading of eq. 10 for
+// several action dimensions, docs/algorithm.md).
 //
 // Thread safety: not thread-safe; one actor per agent.
 #pragma once

@@ -6,7 +6,7 @@
 //   v_i     <- v_i + beta delta(t) e_i                                   (5)
 //   e_i     <- gamma lambda e_i + b_i(s(t))                              (6)
 //
-// Readings (ALGORITHM.md §1): V(s(t+1)) = 0 on a terminal (failure) step, a
+// Readings (docs/algorithm.md): V(s(t+1)) = 0 on a terminal (failure) step, a
 // truncated (time-out) step still bootstraps; e = 0 at each trial start.
 // The paper updates v (eq. 5) before the trace (eq. 6), so a step's own
 // basis b(s(t)) only enters v from the next step on; that is the default.

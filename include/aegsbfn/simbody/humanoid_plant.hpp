@@ -164,7 +164,7 @@ struct HumanoidPlantOptions {
   /// 3-D HOAP-1 gains: legs kp 60, kd 0.3 (with the probe's kp 20 the three
   /// pitch joints in series are softer than gravity's toppling stiffness
   /// m g h = 14 N m/rad and the robot rocks on its heels); arms kp 5,
-  /// kd 0.05 (SIMBODY-NOTES.md); contact transition velocity 0.05 m/s;
+  /// kd 0.05 (docs/simulation.md); contact transition velocity 0.05 m/s;
   /// armature 2.5e-3 kg m^2 per motor and SE-Euler2 accuracy 3e-2
   /// (docs/simulation.md, "Speed").
   [[nodiscard]] static PlantOptions defaultPlantOptions() {

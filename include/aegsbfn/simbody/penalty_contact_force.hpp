@@ -3,7 +3,7 @@
 // finite horizontal chair seat, as one Simbody Force::Custom. No paper
 // equation. Simbody 3.7 silently ignores sphere-vs-brick contact and its
 // HalfSpace is infinite, so the seat (and, being faster than the contact
-// tracker, the floor) are handled here (SIMBODY-NOTES.md, Pitfall 4).
+// tracker, the floor) are handled here (docs/simulation.md, "Simbody 3.7 traps").
 //
 // Per sphere (centre p, radius r, multiplicity m) and surface at height h:
 // depth d = h + r - p_z (floor: h = 0; seat: only when p lies over the seat

@@ -1,7 +1,7 @@
 // aegsbfn/simbody/plant_options.hpp - parameters of the Simbody humanoid
 // plants (HumanoidPlant, SagittalHumanoid): control period, integrator,
 // contact model, chair seat, servo gains. No paper equation; the values and
-// their measured effect are in docs/simulation.md and SIMBODY-NOTES.md.
+// their measured effect are in docs/simulation.md and docs/benchmarks.md.
 //
 // Every struct has defaults and a validate() that reports all problems in one
 // std::invalid_argument. Thread safety: plain values.

@@ -4,7 +4,7 @@
 // stand-up task's step(): the state the learner sees (SagittalObservation)
 // and the three servo targets it moves every 10 ms.
 //
-// Lumping (hoap1-data.md §10.4): every link is assigned to the segment of
+// Lumping (models/hoap1/README.md): every link is assigned to the segment of
 // the nearest sagittal joint above it (`*hip_pitch` -> thighs, `*knee` ->
 // shanks, `*ankle_pitch` -> feet) or, with none, to the trunk (HAT: trunk,
 // head, arms, hip yaw/roll links). The other revolute joints are frozen at
@@ -224,7 +224,7 @@ struct SagittalHumanoidOptions {
   /// just above it.
   Eigen::Vector3d settleTargetOffset = Eigen::Vector3d::Zero();
 
-  /// Lumped-pair gains (SIMBODY-NOTES.md, planar model): kp 40/40/30,
+  /// Lumped-pair gains (docs/simulation.md): kp 40/40/30,
   /// kd 1/1/0.5; the seat of models/hoap1/chair.urdf (top at 0.108 m,
   /// x in [-0.15, 0], y in [-0.065, 0.065], chair frame = world);
   /// armature 2.5e-3 kg m^2 per motor (5e-3 per lumped pair), SE-Euler2
