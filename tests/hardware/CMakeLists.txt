@@ -1,2 +1,12 @@
-# Tests of the hardware layer (Eigen only).
-aegsbfn_add_test(test_hardware SOURCES test_loopback_joints.cpp LABELS unit hardware)
+# Tests of the hardware layer (Eigen and POSIX only).
+aegsbfn_add_test(test_hardware
+  SOURCES test_loopback_joints.cpp test_safety_guard.cpp test_control_loop.cpp
+  test_fault_soak.cpp
+  LABELS unit hardware)
+
+# The guarded control period must not touch the heap: Eigen's
+# EIGEN_RUNTIME_NO_MALLOC check (made to throw) plus a counting operator new;
+# its own executable because the macro changes Eigen's inline functions.
+aegsbfn_add_test(test_hardware_no_malloc SOURCES test_no_malloc.cpp LABELS unit hardware)
+target_compile_definitions(test_hardware_no_malloc PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+target_compile_options(test_hardware_no_malloc PRIVATE -UNDEBUG)

@@ -40,6 +40,10 @@ enum class HardwareStatusCode {
   OutOfRange,         ///< a target outside the joint's position (or velocity) limits
   SimulationFailure,  ///< the simulator failed (e.g. an integrator exception)
   DeviceFault,        ///< a real device reported a fault
+  Held,               ///< a safety layer wrote its hold command instead of this one
+  InvalidPeriod,      ///< a control period that is not finite and > 0
+  Timeout,            ///< a device did not answer in time
+  CommunicationError, ///< a corrupted or malformed answer (CRC, length, framing)
 };
 
 /// The short name of a status code ("non_finite_command", ...).
@@ -53,6 +57,10 @@ enum class HardwareStatusCode {
     case HardwareStatusCode::OutOfRange: return "out_of_range";
     case HardwareStatusCode::SimulationFailure: return "simulation_failure";
     case HardwareStatusCode::DeviceFault: return "device_fault";
+    case HardwareStatusCode::Held: return "held";
+    case HardwareStatusCode::InvalidPeriod: return "invalid_period";
+    case HardwareStatusCode::Timeout: return "timeout";
+    case HardwareStatusCode::CommunicationError: return "communication_error";
   }
   return "unknown";
 }
