@@ -3,7 +3,7 @@
 // belong to a simulated plant (aegsbfn/simbody/humanoid_plant.hpp,
 // aegsbfn/simbody/sagittal_humanoid.hpp), a mock (LoopbackJoints) or a real
 // robot driver. No paper equation; the interface sits between the actor's
-// output u(t) and the joints (DESIGN.md, "Concepts").
+// output u(t) and the joints (docs/concepts.md, "JointHardware").
 //
 // Protocol: configure() once, activate(), then per control period read() the
 // state and write() a command; deactivate() stops accepting commands. Faults
