@@ -3,11 +3,13 @@
 //
 // Dynamics (Gymnasium classic_control/continuous_mountain_car.py):
 //   force    = clip(a, -1, 1)
-//   v        = clip(v + 0.0015 force - 0.0025 cos(3 x), -0.07, 0.07)
+//   v        = clip(v + (0.0015 force - 0.0025 cos(3 x)), -0.07, 0.07)
 //   x        = clip(x + v, -1.2, 0.6)
 //   if x == -1.2 and v < 0: v = 0                          (the left wall)
 //   terminal = x >= 0.45 and v >= 0                        (the goal)
-//   r        = (terminal ? 100 : 0) - 0.1 a^2              (a unclipped, as the source)
+//   r        = (terminal ? 100 : 0) - pow(a, 2) 0.1        (a unclipped, as the source)
+// in the source's order of operations (the parentheses of `v +=`, and
+// math.pow for the square: python_math.hpp).
 // start x ~ U[-0.6, -0.4], v = 0; truncated after 999 steps. The source keeps
 // its state in a float32 array, so (x, v) are rounded to float after every
 // step (the arithmetic of a step is done in double, as NumPy 1.x does for
@@ -27,6 +29,7 @@
 #include "aegsbfn/core/random.hpp"
 #include "aegsbfn/core/types.hpp"
 #include "aegsbfn/learning/task.hpp"
+#include "classic/python_math.hpp"
 
 namespace aegsbfn::examples {
 
@@ -58,7 +61,8 @@ class MountainCarContinuous {
     if (!(params_.minAction < params_.maxAction))
       problems.add("minAction must be < maxAction, got ", params_.minAction, " and ",
                    params_.maxAction);
-    if (!(params_.minPosition < params_.goalPosition && params_.goalPosition <= params_.maxPosition))
+    if (!(params_.minPosition < params_.goalPosition &&
+          params_.goalPosition <= params_.maxPosition))
       problems.add("need minPosition < goalPosition <= maxPosition, got ", params_.minPosition,
                    ", ", params_.goalPosition, ", ", params_.maxPosition);
     problems.requirePositive("maxSpeed", params_.maxSpeed);
@@ -86,7 +90,9 @@ class MountainCarContinuous {
   Transition<State> step(const Action& action) {
     const Params& p = params_;
     const double force = std::min(std::max(action(0), p.minAction), p.maxAction);
-    double v = velocity_ + force * p.power - p.gravity * std::cos(3.0 * position_);
+    // continuous_mountain_car.py: velocity += force * self.power - 0.0025 * math.cos(3 * position),
+    // that is v + (force * power - 0.0025 cos(3 x)).
+    double v = velocity_ + (force * p.power - p.gravity * std::cos(3.0 * position_));
     if (v > p.maxSpeed) v = p.maxSpeed;
     if (v < -p.maxSpeed) v = -p.maxSpeed;
     double x = position_ + v;
@@ -95,7 +101,7 @@ class MountainCarContinuous {
     if (x == p.minPosition && v < 0.0) v = 0.0;
     const bool terminal = x >= p.goalPosition && v >= p.goalVelocity;
     double reward = terminal ? p.goalReward : 0.0;
-    reward -= action(0) * action(0) * p.actionCost;
+    reward -= pythonSquare(action(0)) * p.actionCost;  // math.pow(action[0], 2) * 0.1
     if (p.float32State) {
       x = roundToFloat(x);
       v = roundToFloat(v);

@@ -9,6 +9,10 @@
 // with g = 10, m = l = 1, dt = 0.05 s; theta ~ U[-pi, pi], thetadot ~ U[-1, 1]
 // at reset; never terminal, truncated after 200 steps (the TimeLimit wrapper).
 // normalize(x) = ((x + pi) mod 2 pi) - pi, with Python's floored modulo.
+// Each step repeats pendulum.py's operations in their order, squares
+// included (python_math.hpp), so a step gives Gymnasium's doubles bit for bit
+// where both use the same C library (np.sin of a scalar is the C library's
+// sin unless NumPy was built with its own AVX-512 loops).
 //
 // Observation for the learner: (cos theta, sin theta, thetadot), as Gymnasium
 // returns it. The pair (cos, sin) is continuous all the way round, so a
@@ -27,6 +31,7 @@
 #include "aegsbfn/core/random.hpp"
 #include "aegsbfn/core/types.hpp"
 #include "aegsbfn/learning/task.hpp"
+#include "classic/python_math.hpp"
 
 namespace aegsbfn::examples {
 
@@ -37,13 +42,13 @@ class Pendulum {
 
   /// Gymnasium's constants; changing them leaves Pendulum-v1.
   struct Params {
-    double g = 10.0;          ///< m/s^2
-    double m = 1.0;           ///< kg
-    double l = 1.0;           ///< m
-    double dt = 0.05;         ///< s per step
-    double maxSpeed = 8.0;    ///< rad/s
-    double maxTorque = 2.0;   ///< N m
-    int maxSteps = 200;       ///< steps per episode (truncation)
+    double g = 10.0;                         ///< m/s^2
+    double m = 1.0;                          ///< kg
+    double l = 1.0;                          ///< m
+    double dt = 0.05;                        ///< s per step
+    double maxSpeed = 8.0;                   ///< rad/s
+    double maxTorque = 2.0;                  ///< N m
+    int maxSteps = 200;                      ///< steps per episode (truncation)
     double initialAngle = std::numbers::pi;  ///< theta(0) ~ U[-this, this], rad
     double initialSpeed = 1.0;               ///< thetadot(0) ~ U[-this, this], rad/s
   };
@@ -92,9 +97,14 @@ class Pendulum {
     const Params& p = params_;
     const double u = std::clamp(action(0), -p.maxTorque, p.maxTorque);
     const double th = normalizeAngle(theta_);
-    const double cost = th * th + 0.1 * thetaDot_ * thetaDot_ + 0.001 * (u * u);
+    // pendulum.py, operation by operation (Python evaluates left to right;
+    // `**` is the C library's pow):
+    //   costs = angle_normalize(th) ** 2 + 0.1 * thdot**2 + 0.001 * (u**2)
+    //   newthdot = thdot + (3 * g / (2 * l) * np.sin(th) + 3.0 / (m * l**2) * u) * dt
+    const double cost = pythonSquare(th) + 0.1 * pythonSquare(thetaDot_) + 0.001 * pythonSquare(u);
     double newThetaDot =
-        thetaDot_ + (3.0 * p.g / (2.0 * p.l) * std::sin(theta_) + 3.0 / (p.m * p.l * p.l) * u) * p.dt;
+        thetaDot_ +
+        (3.0 * p.g / (2.0 * p.l) * std::sin(theta_) + 3.0 / (p.m * pythonSquare(p.l)) * u) * p.dt;
     newThetaDot = std::clamp(newThetaDot, -p.maxSpeed, p.maxSpeed);
     theta_ = theta_ + newThetaDot * p.dt;
     thetaDot_ = newThetaDot;

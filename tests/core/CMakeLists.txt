@@ -1,1 +1,2 @@
 aegsbfn_add_test(test_core SOURCES test_dimension.cpp test_random.cpp test_version.cpp test_finite_math.cpp)
+aegsbfn_add_test(test_assert_override SOURCES test_assert_override.cpp)

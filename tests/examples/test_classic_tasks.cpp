@@ -11,6 +11,7 @@
 #include "classic/maze.hpp"
 #include "classic/mountain_car.hpp"
 #include "classic/pendulum.hpp"
+#include "classic/python_math.hpp"
 #include "classic/swing_up.hpp"
 #include "test_types.hpp"
 
@@ -50,6 +51,46 @@ TEST_CASE("Pendulum: one step equals the Gymnasium formulas", "[classic][pendulu
   CHECK(within2Ulp(t.next(2), newThDot));
   CHECK_FALSE(t.terminal);
   CHECK_FALSE(t.truncated);
+}
+
+// The references below are Gymnasium 0.29.1's step, evaluated by CPython on
+// the same C library (Debian 12, glibc 2.36), printed with float.hex. Each
+// state is chosen where another order of operations (or x * x for x ** 2)
+// gives a different last bit, so the test tells Gymnasium's order apart.
+TEST_CASE("pythonSquare is the C library's pow(x, 2), not x * x", "[classic]") {
+  // python3 -c "print(float.hex(float.fromhex('-0x1.e6cb50a7701cp+1') ** 2))"
+  const double x = -0x1.e6cb50a7701cp+1;
+  volatile double vx = x;  // keep the product a run-time one as well
+  CHECK(aegsbfn::examples::pythonSquare(x) == 0x1.ced44bda604fap+3);
+  CHECK(vx * vx == 0x1.ced44bda604f9p+3);
+  CHECK(aegsbfn::examples::pythonSquare(1.5) == 2.25);
+}
+
+TEST_CASE("Pendulum: a step repeats pendulum.py's operations bit for bit", "[classic][pendulum]") {
+  // python3: def norm(x): return ((x + math.pi) % (2 * math.pi)) - math.pi
+  //   costs = norm(th) ** 2 + 0.1 * thdot**2 + 0.001 * (u**2)
+  //   newthdot = thdot + (3 * g / (2 * l) * math.sin(th) + 3.0 / (m * l**2) * u) * dt
+  //   newth = th + newthdot * dt
+  SECTION("the cost squares thdot before scaling it") {
+    Pendulum task;
+    task.setState(0.75, -0x1.e6cb50a7701cp+1);
+    const auto t = task.step(Pendulum::Action(1.5));
+    CHECK(t.reward == -0x1.016b724f28929p+1);  // (0.1 * thdot) * thdot gives ...28p+1
+    CHECK(task.thetaDot() == -0x1.888e8f9664a21p+1);
+    CHECK(task.theta() == 0x1.317d167b85793p-1);
+  }
+  SECTION("the torque term divides by m * l**2") {
+    Pendulum::Params p;
+    p.g = 9.81;
+    p.m = 1.7;
+    p.l = 0.7;
+    Pendulum task(p);
+    task.setState(2.0, -0x1.e6cb50a7701cp+1);
+    const auto t = task.step(Pendulum::Action(0.7));
+    CHECK(task.thetaDot() == -0x1.5c5351dc3d501p+1);  // (m * l) * l gives ...502p+1
+    CHECK(task.theta() == 0x1.dd2ade36c6ab3p+0);
+    CHECK(t.reward == -0x1.5c98e32df8109p+2);
+  }
 }
 
 TEST_CASE("Pendulum: torque and speed are clipped, the speed before integration",
@@ -130,6 +171,29 @@ TEST_CASE("MountainCar: one step equals the Gymnasium formulas", "[classic][moun
   CHECK(t.reward == Approx(-0.1).margin(1e-15));
   CHECK_FALSE(t.terminal);
   CHECK_FALSE(t.truncated);
+}
+
+TEST_CASE("MountainCar: a step repeats continuous_mountain_car.py's operations bit for bit",
+          "[classic][mountaincar]") {
+  // python3, from continuous_mountain_car.py (without the float32 state):
+  //   velocity += force * 0.0015 - 0.0025 * math.cos(3 * position)   # v + (...)
+  //   position += velocity; reward -= math.pow(action[0], 2) * 0.1
+  MountainCarContinuous::Params p;
+  p.float32State = false;
+  SECTION("v + (force * power - 0.0025 cos 3x)") {
+    MountainCarContinuous task(p);
+    task.setState(-0x1.2975fb0bc575cp-2, 0x1.984cb51c826b0p-7);
+    const auto t = task.step(MountainCarContinuous::Action(0.37));
+    CHECK(task.velocity() == 0x1.75c0ed628c170p-7);  // (v + f p) - g cos gives ...16fp-7
+    CHECK(task.position() == -0x1.1dc7f3a0b1150p-2);
+    CHECK(t.reward == -0x1.c0980b242070cp-7);
+  }
+  SECTION("the action cost is math.pow(a, 2) * 0.1") {
+    MountainCarContinuous task(p);
+    task.setState(-0.5, 0.0);
+    const auto t = task.step(MountainCarContinuous::Action(-0x1.b7467bafbbfap+0));
+    CHECK(t.reward == -0x1.2d811fd83c39ep-2);  // a * a * 0.1 gives ...39dp-2
+  }
 }
 
 TEST_CASE("MountainCar: the cost uses the unclipped action, the force the clipped one",
