@@ -18,9 +18,16 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # ---------------------------------------------------------------- core target
 add_library(aegsbfn INTERFACE)
 add_library(aegsbfn::aegsbfn ALIAS aegsbfn)
-target_include_directories(aegsbfn INTERFACE
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(aegsbfn INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+target_include_directories(aegsbfn SYSTEM INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# For consumers the library's headers are system headers: their warning flags
+# (-Wconversion, -Wshadow, ...) apply to their code, not to ours. The
+# installed package gets this from SYSTEM above; an add_subdirectory() user
+# from the target's SYSTEM property (CMake >= 3.25). The project's own
+# targets still see the headers as ordinary ones and warn on them.
+if(NOT PROJECT_IS_TOP_LEVEL AND CMAKE_VERSION VERSION_GREATER_EQUAL 3.25)
+  set_target_properties(aegsbfn PROPERTIES SYSTEM ON)
+endif()
 target_compile_features(aegsbfn INTERFACE cxx_std_20)
 target_link_libraries(aegsbfn INTERFACE Eigen3::Eigen)
 set_target_properties(aegsbfn PROPERTIES EXPORT_NAME aegsbfn)
@@ -77,6 +84,7 @@ install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/aegsbfn/models)
 if(AEGSBFN_BUILD_EXAMPLES)
   find_package(yaml-cpp REQUIRED)
   find_package(CLI11 CONFIG REQUIRED)
+  find_package(nlohmann_json 3.11 CONFIG REQUIRED)
 endif()
 if(AEGSBFN_BUILD_TESTS)
   enable_testing()

@@ -1,9 +1,12 @@
 # Figure and aggregation tools of the repeated experiments (docs/plotting.md).
-# Header-only helpers in this folder; no dependency beyond CLI11.
+# Header-only helpers in this folder; CLI11 for the command lines and
+# nlohmann-json for reading the run files' JSON (json_value.hpp).
 find_package(CLI11 CONFIG REQUIRED)
 
 add_executable(aegsbfn-aggregate aggregate_main.cpp)
-target_link_libraries(aegsbfn-aggregate PRIVATE aegsbfn::aegsbfn aegsbfn_warnings CLI11::CLI11)
+target_link_libraries(aegsbfn-aggregate PRIVATE aegsbfn::aegsbfn aegsbfn_warnings CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
 
 add_executable(aegsbfn-plot plot_main.cpp)
-target_link_libraries(aegsbfn-plot PRIVATE aegsbfn::aegsbfn aegsbfn_warnings CLI11::CLI11)
+target_link_libraries(aegsbfn-plot PRIVATE aegsbfn::aegsbfn aegsbfn_warnings CLI11::CLI11
+                      nlohmann_json::nlohmann_json)

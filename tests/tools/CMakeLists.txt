@@ -8,7 +8,7 @@ endif()
 
 aegsbfn_add_test(test_tools
                  SOURCES test_tools_readers.cpp test_tools_figures.cpp test_tools_programs.cpp
-                 LABELS unit tools)
+                 LIBS nlohmann_json::nlohmann_json LABELS unit tools)
 target_include_directories(test_tools PRIVATE ${PROJECT_SOURCE_DIR}/examples/tools
                                               ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_tools PRIVATE

@@ -35,16 +35,32 @@ TEST_CASE("JsonValue reads strict JSON", "[tools][json]") {
 
 TEST_CASE("JsonValue rejects malformed JSON with source, line and column", "[tools][json]") {
   CHECK_THROWS_WITH(JsonValue::parse("{\"a\": 1,}", "f.json"),
-                    Contains("f.json:1:9") && Contains("a quoted key"));
+                    Contains("f.json:1:9: ") && Contains("expected string literal"));
   CHECK_THROWS_WITH(JsonValue::parse("{\"a\": 1}\n x", "f.json"),
-                    Contains("f.json:2:2") && Contains("end of the document"));
-  CHECK_THROWS_WITH(JsonValue::parse("{\"a\": NaN}", "f.json"), Contains("f.json:1:7"));
-  CHECK_THROWS_WITH(JsonValue::parse("{\"a\": 01}", "f.json"), Contains("f.json:1:8"));
-  CHECK_THROWS_WITH(JsonValue::parse("{\"a\": 1, \"a\": 2}", "f.json"), Contains("unique keys"));
-  CHECK_THROWS_WITH(JsonValue::parse("[1, 2", "f.json"), Contains("',' or ']'"));
-  CHECK_THROWS_WITH(JsonValue::parse("\"abc", "f.json"), Contains("closing"));
-  CHECK_THROWS_WITH(JsonValue::parse("", "f.json"), Contains("a value"));
-  CHECK_THROWS_WITH(JsonValue::parse("// c\n{}", "f.json"), Contains("f.json:1:1"));
+                    Contains("f.json:2:2: ") && Contains("expected end of input"));
+  CHECK_THROWS_WITH(JsonValue::parse("{\"a\": NaN}", "f.json"), Contains("f.json:1:7: "));
+  CHECK_THROWS_WITH(JsonValue::parse("{\"a\": 01}", "f.json"), Contains("f.json:1:8: "));
+  CHECK_THROWS_WITH(JsonValue::parse("{\"a\": 1, \"a\": 2}", "f.json"),
+                    Contains("f.json: expected unique keys") && Contains("a second 'a'"));
+  // The same key in different objects is fine.
+  CHECK(JsonValue::parse("{\"o\": {\"a\": 1}, \"p\": {\"a\": 1, \"b\": {\"b\": 2}}}", "f.json")
+            .find("p")
+            ->find("b")
+            ->find("b")
+            ->number() == 2.0);
+  CHECK_THROWS_WITH(JsonValue::parse("[1, 2", "f.json"),
+                    Contains("f.json:1:6: ") && Contains("unexpected end of input; expected ']'"));
+  CHECK_THROWS_WITH(JsonValue::parse("\"abc", "f.json"), Contains("missing closing quote"));
+  CHECK_THROWS_WITH(JsonValue::parse("", "f.json"),
+                    Contains("f.json:1:1: ") && Contains("unexpected end of input"));
+  CHECK_THROWS_WITH(JsonValue::parse("// c\n{}", "f.json"), Contains("f.json:1:1: "));
+  // A JSON line embedded in another file counts from where it starts there.
+  CHECK_THROWS_WITH(JsonValue::parse("{\"a\": x}", "m.csv", 1, 2), Contains("m.csv:1:8: "));
+  // Nesting: 64 levels read, 65 refused (and far deeper input does not recurse).
+  const auto nested = [](int n) { return std::string(n, '[') + std::string(n, ']'); };
+  CHECK(JsonValue::parse(nested(64), "f.json").array().size() == 1);
+  CHECK_THROWS_WITH(JsonValue::parse(nested(65), "f.json"), Contains("deeper than 64"));
+  CHECK_THROWS_WITH(JsonValue::parse(nested(100000), "f.json"), Contains("deeper than 64"));
 }
 
 TEST_CASE("CsvTable reads a header, quoted fields and comments, names file and line",
@@ -258,7 +274,8 @@ TEST_CASE("Malformed run files fail naming the file and line", "[tools][runs]") 
   writeFile(run / "monitor.csv", head + "1,2,3,1,0,1,1,0,0\n");
   CHECK_THROWS_WITH(readRunFolder(run), Contains(monitor + ":4: column 'trial'"));
   writeFile(run / "monitor.csv", "#{\"t_start\": 0,\n" + head.substr(head.find('\n') + 1));
-  CHECK_THROWS_WITH(readRunFolder(run), Contains(monitor + ":1:16: expected"));
+  CHECK_THROWS_WITH(readRunFolder(run),
+                    Contains(monitor + ":1:16: ") && Contains("expected string literal"));
   writeFile(run / "monitor.csv", "r,l,success\n1,2,0\n");
   CHECK_THROWS_WITH(readRunFolder(run), Contains(monitor + ":1") && Contains("'actor_units'"));
 

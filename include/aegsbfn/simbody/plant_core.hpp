@@ -520,7 +520,6 @@ class PlantCore {
   void build() {
     using namespace SimTK;
     Force::UniformGravity(forces_, matter_, Vec3(0.0, 0.0, -options_.gravity));
-    const bool decorate = true;
     mobod_.reserve(bp_.bodies.size());
     for (std::size_t i = 0; i < bp_.bodies.size(); ++i) {
       const BlueprintBody& b = bp_.bodies[i];
@@ -541,11 +540,11 @@ class PlantCore {
       Body::Rigid body(MassProperties(
           b.mass, com,
           Inertia(SymMat33(io(0, 0), io(1, 0), io(1, 1), io(2, 0), io(2, 1), io(2, 2)))));
-      if (decorate)
-        for (const auto& s : bp_.spheres)
-          if (s.body == static_cast<Index>(i))
-            body.addDecoration(Transform(toVec3(s.station)),
-                               DecorativeSphere(s.radius).setColor(Orange).setOpacity(0.6));
+      // The contact spheres are drawn (the visualizer shows what touches).
+      for (const auto& s : bp_.spheres)
+        if (s.body == static_cast<Index>(i))
+          body.addDecoration(Transform(toVec3(s.station)),
+                             DecorativeSphere(s.radius).setColor(Orange).setOpacity(0.6));
       MobilizedBody& parent =
           b.parent < 0 ? matter_.updGround()
                        : matter_.updMobilizedBody(mobod_[static_cast<std::size_t>(b.parent)]);
