@@ -1,7 +1,9 @@
 # Tests of the hardware layer (Eigen and POSIX only).
+find_package(Threads REQUIRED)
 aegsbfn_add_test(test_hardware
   SOURCES test_loopback_joints.cpp test_safety_guard.cpp test_control_loop.cpp
-  test_fault_soak.cpp
+  test_fault_soak.cpp test_dynamixel.cpp
+  LIBS Threads::Threads
   LABELS unit hardware)
 
 # The guarded control period must not touch the heap: Eigen's
