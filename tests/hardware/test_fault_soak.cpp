@@ -31,7 +31,7 @@ TEST_CASE("S15: 10^5 periods with seeded faults, every fault accounted for, S3/S
   constexpr int n = 6;
   constexpr std::uint64_t periods = 100000;
   std::vector<std::string> names;
-  for (int i = 0; i < n; ++i) names.push_back("j" + std::to_string(i));
+  for (int i = 0; i < n; ++i) names.push_back(std::string(1, 'j').append(std::to_string(i)));
   aegsbfn::SafetyGuardParams p;
   p.lower = (Eigen::VectorXd(n) << -1.0, 0.0, -0.5, -2.0, -0.1, -1.5).finished();
   p.upper = (Eigen::VectorXd(n) << 1.0, 2.0, 0.5, 0.3, 0.1, 1.5).finished();

@@ -20,7 +20,8 @@ namespace {
 struct NotHardware {
   int jointNames() const { return 0; }
 };
-static_assert(!aegsbfn::JointHardware<NotHardware>, "a type without the protocol must not satisfy it");
+static_assert(!aegsbfn::JointHardware<NotHardware>,
+              "a type without the protocol must not satisfy it");
 
 LoopbackJoints threeJoints() {
   Eigen::VectorXd lo(3), hi(3);
@@ -48,7 +49,8 @@ TEST_CASE("LoopbackJoints mirrors commands and advances its clock", "[hardware]"
   JointState s;
   REQUIRE(j.read(s));
   CHECK(s.positions == Eigen::Vector3d(0.2, 1.0, -0.1));
-  CHECK(s.velocities.isApprox(Eigen::Vector3d(20.0, 100.0, -10.0)));  // finite difference over 10 ms
+  CHECK(
+      s.velocities.isApprox(Eigen::Vector3d(20.0, 100.0, -10.0)));  // finite difference over 10 ms
   CHECK(s.efforts.isZero());
   CHECK(s.timestamp == Approx(0.01));
   CHECK(s.sequence == 1);
@@ -117,8 +119,9 @@ TEST_CASE("LoopbackJoints rejects bad commands with a reason and keeps its state
 }
 
 TEST_CASE("LoopbackJoints validates its construction in one message", "[hardware]") {
-  CHECK_THROWS_WITH(LoopbackJoints({"a", "a"}, -1.0),
-                    "LoopbackJoints: joint name 'a' appears twice; step must be finite and > 0, got -1");
+  CHECK_THROWS_WITH(
+      LoopbackJoints({"a", "a"}, -1.0),
+      "LoopbackJoints: joint name 'a' appears twice; step must be finite and > 0, got -1");
   CHECK_THROWS_WITH(LoopbackJoints({}), "LoopbackJoints: expected at least one joint name");
   CHECK_THROWS_WITH(LoopbackJoints({"a"}, 0.01, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2)),
                     "LoopbackJoints: expected 0 or 1 lower/upper limits, got 2/2");

@@ -69,7 +69,7 @@ TEST_CASE("S16: the guarded control period allocates nothing after warm-up (20 j
   using namespace std::chrono_literals;
   constexpr int n = 20;
   std::vector<std::string> names;
-  for (int i = 0; i < n; ++i) names.push_back("j" + std::to_string(i));
+  for (int i = 0; i < n; ++i) names.push_back(std::string(1, 'j').append(std::to_string(i)));
   aegsbfn::SafetyGuardParams p;
   p.lower = Eigen::VectorXd::Constant(n, -1.5);
   p.upper = Eigen::VectorXd::Constant(n, 1.5);

@@ -1,0 +1,102 @@
+// aegsbfn-servo-sim - a chain of simulated Dynamixel X-series servos that
+// answers ROBOTIS Protocol 2.0 on a pseudo-terminal (docs/hardware.md, "The
+// simulated device"). It prints the terminal's path on the first line of
+// stdout; a driver opens that path like a USB serial adapter, e.g.
+//
+//   aegsbfn-servo-sim --servos 20 &      # prints /dev/pts/N
+//   DynamixelBus(SerialPort("/dev/pts/N", 1000000), params)
+//
+// Each servo is a first-order position servo (--plant none). Faults on
+// request: corrupted CRCs, a silent servo, slow answers, a hardware-error
+// status, and --exit-after (the device disappears). On exit it prints what
+// it received: packets, goal writes, and goals outside --safe-ticks.
+#include <csignal>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "aegsbfn/hardware/simulated_dynamixel_chain.hpp"
+
+namespace {
+volatile std::sig_atomic_t stopRequested = 0;
+void onSignal(int) {
+  stopRequested = 1;
+}
+}  // namespace
+
+int main(int argc, char** argv) try {
+  CLI::App app{
+      "aegsbfn-servo-sim: simulated Dynamixel Protocol 2.0 servos on a pseudo-terminal. Prints "
+      "the terminal's path, then answers until SIGINT/SIGTERM or --exit-after."};
+  int servos = 2;
+  std::vector<int> ids;
+  std::string plant = "none";
+  double timeConstant = 0.02;
+  int corruptEvery = 0, silentId = -1, delayMicros = 0, alertId = -1, alertBits = 0x20;
+  double exitAfter = 0.0;
+  std::vector<int> safeTicks{0, 4095};
+  app.add_option("--servos", servos, "number of servos, IDs 1..N (ignored with --ids)")
+      ->check(CLI::Range(1, 252));
+  app.add_option("--ids", ids, "explicit servo IDs, e.g. --ids 1 2 7")->check(CLI::Range(0, 252));
+  app.add_option("--plant", plant, "servo model: 'none' (first-order servos)")
+      ->check(CLI::IsMember({"none"}));
+  app.add_option("--time-constant", timeConstant, "first-order servo time constant, s")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--corrupt-every", corruptEvery, "corrupt the CRC of every K-th answer (0: never)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--silent-id", silentId, "this servo never answers");
+  app.add_option("--delay-us", delayMicros, "delay every answer by this many microseconds")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--alert-id", alertId, "this servo's answers carry the hardware-error alert bit");
+  app.add_option("--alert-bits", alertBits,
+                 "its Hardware Error Status (address 70): 1 voltage, 4 overheating, 8 encoder, "
+                 "16 electrical shock, 32 overload")
+      ->check(CLI::Range(0, 255));
+  app.add_option("--exit-after", exitAfter,
+                 "close the terminal after this many seconds (the device disappears; 0: never)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--safe-ticks", safeTicks,
+                 "goal positions outside [MIN MAX] ticks are counted as unsafe")
+      ->expected(2);
+  CLI11_PARSE(app, argc, argv);
+
+  if (ids.empty())
+    for (int i = 1; i <= servos; ++i) ids.push_back(i);
+  aegsbfn::dynamixel::SimulatedServoOptions options;
+  options.timeConstant = timeConstant;
+  options.safeMinTick = safeTicks[0];
+  options.safeMaxTick = safeTicks[1];
+  aegsbfn::dynamixel::PtyDynamixelDevice device(ids, options);
+  auto& f = device.faults();
+  f.corruptEvery = corruptEvery;
+  f.silentId = silentId;
+  f.delayMicros = delayMicros;
+  f.alertId = alertId;
+  f.alertBits = alertBits;
+  std::cout << device.path() << std::endl;
+
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  const auto start = std::chrono::steady_clock::now();
+  while (!stopRequested) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (exitAfter > 0.0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >=
+            exitAfter)
+      break;
+  }
+  device.stop();
+  const auto& chain = device.chain();
+  std::cerr << "aegsbfn-servo-sim: " << chain.packets() << " packets, " << chain.goalWrites()
+            << " goal writes, " << chain.unsafeGoals() << " unsafe goals, " << device.bytesIn()
+            << " bytes in, " << device.bytesOut() << " bytes out\n";
+  return 0;
+} catch (const std::exception& e) {
+  std::cerr << "aegsbfn-servo-sim: " << e.what() << '\n';
+  return 1;
+}
