@@ -1,0 +1,325 @@
+// aegsbfn-stamping: the paper's second experiment (Kanoh & Itoh 2007,
+// §4.2): the 3-D HOAP-1 marks time, its feet moved up and down by inverse
+// kinematics (eqs. 17-19) from a gait template, while an actor-critic over
+// AE-GSBFN (or A-GSBFN, --growth a) networks learns the lateral waist
+// motion p(t) that keeps it from falling (StampingTask, stamping_task.hpp).
+//
+// Defaults: the paper's learner parameters: gamma 0.9, alpha 0.1, beta
+// 0.02, lambda 0.6, dt 0.01 s, M = diag(2.0, 1.1) x 10 for actor and
+// critic, delta_max 0.5, a_min 0.135, T_add 1 s, eta 0.9, xi_max 5, T_erase
+// 2 s, k0 0.01, w0 0.003; 1000 trials (the paper's Figs. 13-16 are at
+// trial 986). Ours (the chapter does not give them; docs/stamping.md):
+// u_max 2.5 mm per step, low-pass Gaussian exploration noise, the waist
+// height, the servo gains and the fall test.
+//
+// --policy scripted runs one trial of the template's ideal lateral motion,
+// open loop; --policy hold one trial with p kept at p(0); both print the
+// outcome and write trials.csv, steps-trial-00001.csv and the trajectory
+// into --out (exit status 0 if the trial stamps the full 17.9 s, 3 if not).
+// --replay CHECKPOINT runs one greedy trial of a saved agent the same way;
+// --visualize shows it in the Simbody visualizer.
+//
+// Extra outputs of a learning run in --out: trials.csv (one row per trial:
+// outcome, time to fall, fall direction, p range, the idle foot's peak
+// clearance in each of the 12 steps, IK problems), steps-trial-NNNNN.csv
+// (per step: p, the ideal p, right hip roll measured and ideal, trunk roll,
+// idle-foot clearance, reward) and trajectory-trial-NNNNN.csv for the first
+// trial, every task.log_every-th and the last.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aegsbfn/io/agent_checkpoint.hpp"
+#include "aegsbfn/learning/low_pass_noise.hpp"
+#include "common/learning_program.hpp"
+#include "stamping/stamping_task.hpp"
+
+namespace {
+
+using aegsbfn::examples::AgentConfig;
+using aegsbfn::examples::JsonObject;
+using aegsbfn::examples::ParameterTable;
+using aegsbfn::examples::RunConfig;
+using aegsbfn::examples::StampingTask;
+
+/// Header of trials.csv (times s, p m, clearances m).
+std::string trialsHeader() {
+  std::string h = "trial,outcome,steps,time_s,fall_direction,p_min,p_max";
+  for (int k = 1; k <= 12; ++k) h += ",clearance_" + std::to_string(k);
+  return h + ",ik_not_converged,ik_singular,ik_joint_limit,action_clips,p_clamps";
+}
+
+std::string trialRow(std::uint64_t trial, const StampingTask& t) {
+  const auto& s = t.trialStats();
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%llu,%s,%lld,%.2f,%s,%.6f,%.6f",
+                static_cast<unsigned long long>(trial), toString(t.outcome()),
+                static_cast<long long>(t.steps()), double(t.steps()) * t.params().dt,
+                toString(t.direction()), s.pMin, s.pMax);
+  std::string row = buf;
+  for (double c : s.clearance) {
+    std::snprintf(buf, sizeof buf, ",%.5f", c);
+    row += buf;
+  }
+  std::snprintf(buf, sizeof buf, ",%llu,%llu,%llu,%llu,%llu",
+                static_cast<unsigned long long>(s.ik.notConverged),
+                static_cast<unsigned long long>(s.ik.singular),
+                static_cast<unsigned long long>(s.ik.jointLimit),
+                static_cast<unsigned long long>(s.actionClips),
+                static_cast<unsigned long long>(s.pClamps));
+  return row + buf;
+}
+
+void writeStepLog(const std::filesystem::path& file, const StampingTask& t) {
+  std::ofstream out(file, std::ios::trunc);
+  out << "t,p,p_ideal,r_hip_roll,r_hip_roll_ideal,trunk_roll,idle_clearance,reward\n";
+  char buf[200];
+  for (const auto& r : t.stepLog()) {
+    std::snprintf(buf, sizeof buf, "%.2f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", r.t, r.p, r.pIdeal,
+                  r.rightHipRoll, r.rightHipRollIdeal, r.trunkRoll, r.clearance, r.reward);
+    out << buf;
+  }
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+}
+
+std::string numbered(const char* stem, std::uint64_t trial) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%s-trial-%05llu.csv", stem,
+                static_cast<unsigned long long>(trial));
+  return buf;
+}
+
+/// Keeps the header and the first `rows` data rows of trials.csv (resume).
+void cutTrialsCsv(const std::filesystem::path& file, std::uint64_t rows) {
+  std::vector<std::string> kept;
+  {
+    std::ifstream in(file);
+    std::string line;
+    while (kept.size() < rows + 1 && std::getline(in, line)) kept.push_back(line);
+  }
+  if (kept.empty()) kept.push_back(trialsHeader());
+  if (kept.size() != rows + 1)
+    throw std::runtime_error(file.string() + " holds " + std::to_string(kept.size() - 1) +
+                             " rows, fewer than the checkpoint's " + std::to_string(rows) +
+                             " trials");
+  std::ofstream out(file, std::ios::trunc);
+  for (const std::string& l : kept) out << l << '\n';
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+}
+
+struct StampingSetup {
+  using TaskType = StampingTask;
+  using Noise = aegsbfn::LowPassNoise;
+  static constexpr int StateDim = 20;
+  static constexpr int ActionDim = 1;
+  static constexpr const char* program = "aegsbfn-stamping";
+  static constexpr const char* summary =
+      "HOAP-1 (3-D Simbody model) marks time: the feet move by inverse kinematics from a gait "
+      "template and an actor-critic with AE-GSBFN networks learns the lateral waist motion that "
+      "keeps the balance, the paper's second experiment (success: no fall in the 17.9 s trial).";
+
+  StampingTask::Params task;
+  Noise::Params noise{.sigma = 1.0, .tau = 0.1, .dt = 0.01};
+  std::int64_t logEvery = 100;
+  std::string policy = "learn";
+  AgentConfig agent = [] {
+    AgentConfig c;  // gamma, alpha, beta, lambda, dt are the paper's
+    c.uMax = {2.5e-3};
+    c.actorShape.clear();
+    for (int k = 0; k < 10; ++k) c.actorShape.insert(c.actorShape.end(), {2.0, 1.1});
+    c.criticShape = c.actorShape;
+    c.aMin = 0.135;
+    c.tErase = 2.0;
+    c.gridLower.assign(20, -0.5);
+    c.gridUpper.assign(20, 0.5);
+    c.gridCounts.assign(20, 1.0);
+    return c;
+  }();
+  RunConfig run = [] {
+    RunConfig r;
+    r.trials = 1000;
+    r.evalEpisodes = 1;
+    return r;
+  }();
+  std::optional<std::string> replay;
+  bool visualize = false;
+  std::optional<std::ofstream> trialsCsv;
+  std::vector<double> times;  // time to fall of every trial of this process
+  std::int64_t fullTrials = 0;
+
+  void declare(ParameterTable& t) {
+    t.add("task.model_file", &task.modelFile, "robot URDF (default: models/hoap1/hoap1.urdf)");
+    t.add("task.gait_file", &task.gaitFile,
+          "gait template CSV (default: models/hoap1/stamping_gait.csv)");
+    t.add("task.dt", &task.dt, "control period, s (must equal agent.dt and the template's rows)");
+    t.add("task.u_max", &task.uMax, "largest change of p per step, m (clip; = agent.u_max)");
+    t.add("task.p_max", &task.pMax, "largest |p|, m");
+    t.add("task.waist_height", &task.waistHeight, "pelvis (hip line) above the floor, m");
+    t.add("task.waist_x", &task.waistX, "pelvis forward of the ankles, m");
+    t.add("task.foot_y", &task.footY, "|y| of each sole under the hips, m");
+    t.add("task.reward_weight", &task.rewardWeight, "eq. 22 reading: r = -w |p(t) - p(0)|");
+    t.add("task.fall_reward", &task.fallReward, "reward of the fall step");
+    t.add("task.max_roll", &task.maxRoll, "|trunk roll| above it is a fall, rad");
+    t.add("task.max_pitch", &task.maxPitch, "|trunk pitch| above it is a fall, rad");
+    t.add("task.min_waist_height", &task.minWaistHeight, "waist below it is a fall, m");
+    t.add("task.k0", &task.k0, "IK damping k0 (eq. 19)");
+    t.add("task.w0", &task.w0, "IK manipulability threshold w0 (eq. 19), m^3");
+    t.add("task.ik_singular_w", &task.ikSingularW,
+          "manipulability below which an IK solution counts as singular, m^3");
+    t.add("task.leg_kp", &task.legKp, "servo stiffness of the 12 leg joints, N m/rad");
+    t.add("task.leg_kd", &task.legKd, "servo damping of the 12 leg joints, N m s/rad");
+    t.add("task.log_every", &logEvery,
+          "write the step log and trajectory of every Nth trial (0: none; first and last always)");
+    t.add("noise.sigma", &noise.sigma, "low-pass noise: stationary sd, pre-squash units");
+    t.add("noise.tau", &noise.tau, "low-pass noise: filter time constant, s");
+  }
+
+  void addFlags(CLI::App& app) {
+    app.add_option("--policy", policy,
+                   "learn (default), or a baseline trial without learning: scripted (the "
+                   "template's ideal lateral motion, open loop) or hold (p stays at p(0))")
+        ->check(CLI::IsMember({"learn", "scripted", "hold"}));
+    app.add_option("--replay", replay,
+                   "run one greedy trial of this agent checkpoint instead of learning; print the "
+                   "outcome and write its logs (into --out, else the current folder)")
+        ->check(CLI::ExistingFile);
+    app.add_flag("--visualize", visualize,
+                 "with --replay or --policy: show the trial in the Simbody visualizer");
+  }
+
+  [[nodiscard]] StampingTask makeTask() const {
+    if (task.dt != agent.dt)
+      throw std::invalid_argument("task.dt = " + std::to_string(task.dt) +
+                                  " differs from agent.dt = " + std::to_string(agent.dt));
+    if (agent.uMax.size() != 1 || agent.uMax[0] != task.uMax)
+      throw std::invalid_argument("agent.u_max must be one value equal to task.u_max = " +
+                                  std::to_string(task.uMax));
+    if (logEvery < 0)
+      throw std::invalid_argument("task.log_every must be >= 0, got " + std::to_string(logEvery));
+    StampingTask t(task);
+    t.setRecording(true);
+    return t;
+  }
+  [[nodiscard]] Noise makeNoise(double dt) const {
+    Noise::Params p = noise;
+    p.dt = dt;
+    return Noise(p);
+  }
+
+  /// Writes one trial's outputs into `dir` and prints its outcome.
+  void reportSingle(const StampingTask& t, const std::filesystem::path& dir,
+                    const std::string& what) const {
+    std::filesystem::create_directories(dir);
+    {
+      std::ofstream f(dir / "trials.csv", std::ios::trunc);
+      f << trialsHeader() << '\n' << trialRow(1, t) << '\n';
+      if (!f) throw std::runtime_error("cannot write " + (dir / "trials.csv").string());
+    }
+    writeStepLog(dir / numbered("steps", 1), t);
+    t.recording()->writeCsv((dir / numbered("trajectory", 1)).string());
+    const auto& s = t.trialStats();
+    std::cout << what << ": " << toString(t.outcome()) << " after " << double(t.steps()) * task.dt
+              << " s (of " << double(t.maxSteps()) * task.dt << " s), fall direction "
+              << toString(t.direction()) << ", p in [" << s.pMin << ", " << s.pMax
+              << "] m, idle-foot peak clearance per step (mm):";
+    for (double c : s.clearance) std::cout << ' ' << std::round(c * 10000.0) / 10.0;
+    std::cout << "; IK solves " << s.ik.solves << ", not converged " << s.ik.notConverged
+              << ", singular " << s.ik.singular << ", joint limit " << s.ik.jointLimit
+              << "; logs in " << dir.string() << "\n";
+  }
+
+  template <class Agent>
+  std::optional<int> beforeTraining(Agent& a, StampingTask& t,
+                                    const std::optional<std::filesystem::path>& out) {
+    if (!replay && policy == "learn") {
+      if (visualize) throw aegsbfn::examples::UsageError("--visualize needs --replay or --policy");
+      if (out) {
+        const std::filesystem::path file = *out / "trials.csv";
+        std::filesystem::create_directories(*out);
+        const std::uint64_t done = a.counters().trials;  // > 0 after --resume
+        if (done > 0) {
+          cutTrialsCsv(file, done);
+          trialsCsv.emplace(file, std::ios::app);
+        } else {
+          trialsCsv.emplace(file, std::ios::trunc);
+          *trialsCsv << trialsHeader() << '\n';
+        }
+        if (!*trialsCsv) throw std::runtime_error("cannot write " + file.string());
+      }
+      return std::nullopt;
+    }
+    if (replay && policy != "learn")
+      throw aegsbfn::examples::UsageError("--replay and --policy " + policy +
+                                          " exclude each other");
+    if (replay) aegsbfn::io::loadAgentCheckpoint(*replay, a);
+    if (visualize && !t.plant().enableVisualizer())
+      std::cerr << program << ": visualizer unavailable (" << t.plant().visualizerFailure()
+                << "); running headless\n";
+    aegsbfn::RandomStream rng(run.seed, aegsbfn::examples::kEvalStream);
+    StampingTask::State s = t.reset(rng);
+    for (;;) {
+      StampingTask::Action u(0.0);
+      if (replay)
+        u = StampingTask::Action(a.greedyAction(s));
+      else if (policy == "scripted")
+        u = t.idealAction();
+      const auto tr = t.step(u);
+      if (tr.terminal || tr.truncated) break;
+      s = tr.next;
+    }
+    const std::string what = replay ? "replay of " + *replay + " (" +
+                                          std::to_string(a.counters().trials) + " trials learned)"
+                                    : "policy " + policy;
+    reportSingle(t, out ? *out : std::filesystem::path("."), what);
+    return t.success() ? 0 : 3;
+  }
+
+  template <class Agent>
+  void afterTrial(Agent& a, StampingTask& t, const aegsbfn::TrialStats& s,
+                  const std::optional<std::filesystem::path>& out) {
+    (void)a;
+    const std::uint64_t trial = s.trial + 1;
+    times.push_back(double(t.steps()) * task.dt);
+    if (t.success()) ++fullTrials;
+    if (!out) return;
+    if (trialsCsv) {
+      *trialsCsv << trialRow(trial, t) << '\n' << std::flush;
+      if (!*trialsCsv) throw std::runtime_error("cannot write trials.csv");
+    }
+    const bool every = logEvery > 0 && trial % std::uint64_t(logEvery) == 0;
+    if (every || trial == 1 || std::int64_t(trial) == run.trials) {
+      writeStepLog(*out / numbered("steps", trial), t);
+      t.recording()->writeCsv((*out / numbered("trajectory", trial)).string());
+    }
+  }
+
+  void addSummary(JsonObject& j, const StampingTask& t) const {
+    double last = std::nan("");
+    if (!times.empty()) {
+      const std::size_t n = std::min<std::size_t>(100, times.size());
+      double sum = 0.0;
+      for (std::size_t i = times.size() - n; i < times.size(); ++i) sum += times[i];
+      last = sum / double(n);
+    }
+    const aegsbfn::examples::IkCounts ik = t.ikCounts();
+    j.add("trial_seconds", double(t.maxSteps()) * task.dt)
+        .add("mean_time_to_fall_last_100", last)
+        .add("full_trials", static_cast<long long>(fullTrials))
+        .add("ik_solves", static_cast<unsigned long long>(ik.solves))
+        .add("ik_not_converged", static_cast<unsigned long long>(ik.notConverged))
+        .add("ik_singular", static_cast<unsigned long long>(ik.singular))
+        .add("ik_joint_limit", static_cast<unsigned long long>(ik.jointLimit))
+        .add("ik_damped", static_cast<unsigned long long>(ik.damped))
+        .add("noise", "low-pass Gaussian");
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return aegsbfn::examples::runLearningProgram<StampingSetup>(argc, argv);
+}
