@@ -10,16 +10,20 @@
 // AE values (a_min 0.4, T_add 1 s, eta 0.9, xi_max 5, T_erase 3 s); 200
 // trials. Config files for the paper's values and for the lingering variant
 // are in examples/classic/configs/. The summary adds failed_trials_run and
-// failed_in_dead_end (failed trials of this invocation that ended in the cup).
+// failed_in_dead_end (failed trials of the run, and those that ended in the cup).
 //
 // Thread safety: plain data.
 #pragma once
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "aegsbfn/learning/white_gaussian_noise.hpp"
 #include "classic/maze.hpp"
@@ -97,8 +101,8 @@ struct MazeSetup {
     return p(0) >= x0 && p(0) <= x1 && p(1) >= y0 && p(1) <= y1;
   }
 
-  /// Counts the failed trials of this invocation that ended in the dead end
-  /// (after --resume: the trials since the checkpoint).
+  /// Counts the failed trials of the run and those that ended in the dead end
+  /// (carried across --resume by the checkpoint's counters).
   template <class Agent>
   void afterTrial(Agent& /*agent*/, Maze& task, const TrialStats& s,
                   const std::optional<std::filesystem::path>& /*out*/) {
@@ -106,11 +110,20 @@ struct MazeSetup {
     ++failedTrials;
     if (inDeadEnd(task)) ++failedInDeadEnd;
   }
+  void addRunCounters(std::vector<std::pair<std::string, std::uint64_t>>& c,
+                      const Maze& /*task*/) const {
+    c.emplace_back("failed_trials_run", std::uint64_t(failedTrials));
+    c.emplace_back("failed_in_dead_end", std::uint64_t(failedInDeadEnd));
+  }
+  void restoreRunCounters(const std::map<std::string, std::uint64_t>& c) {
+    failedTrials = static_cast<long long>(c.at("failed_trials_run"));
+    failedInDeadEnd = static_cast<long long>(c.at("failed_in_dead_end"));
+  }
   void addSummary(JsonObject& summary, const Maze& /*task*/) const {
     summary.add("failed_trials_run", failedTrials).add("failed_in_dead_end", failedInDeadEnd);
   }
 
-  long long failedTrials = 0;     ///< failed trials run by this invocation
+  long long failedTrials = 0;     ///< failed trials of the run
   long long failedInDeadEnd = 0;  ///< of those, ended inside the cup
 };
 

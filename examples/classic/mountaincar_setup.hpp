@@ -14,6 +14,8 @@
 // Thread safety: plain data.
 #pragma once
 
+#include <stdexcept>
+#include <string>
 
 #include "aegsbfn/learning/low_pass_noise.hpp"
 #include "classic/mountain_car.hpp"
@@ -67,7 +69,13 @@ struct MountainCarSetup {
           "low-pass Gaussian noise: stationary sigma, pre-squash units");
     t.add("noise.tau", &noise.tau, "low-pass Gaussian noise: time constant, in steps");
   }
-  [[nodiscard]] MountainCarContinuous makeTask() const { return MountainCarContinuous(task); }
+  [[nodiscard]] MountainCarContinuous makeTask() const {
+    if (agent.dt != 1.0)  // the task has no time unit: one step is 1
+      throw std::invalid_argument("agent.dt = " + std::to_string(agent.dt) +
+                                  " differs from the task's step, 1 (one control step is the "
+                                  "time unit of MountainCarContinuous-v0)");
+    return MountainCarContinuous(task);
+  }
   [[nodiscard]] Noise makeNoise(double dt) const {
     Noise::Params p = noise;
     p.dt = dt;

@@ -13,6 +13,8 @@
 // Thread safety: plain data.
 #pragma once
 
+#include <stdexcept>
+#include <string>
 
 #include "aegsbfn/learning/white_gaussian_noise.hpp"
 #include "classic/pendulum.hpp"
@@ -68,7 +70,13 @@ struct PendulumSetup {
     t.add("task.initial_speed", &task.initialSpeed, "thetadot(0) ~ U[-this, this], rad/s (1)");
     t.add("noise.sigma", &noise.sigma, "white Gaussian exploration noise, pre-squash units");
   }
-  [[nodiscard]] Pendulum makeTask() const { return Pendulum(task); }
+  [[nodiscard]] Pendulum makeTask() const {
+    if (agent.dt != task.dt)
+      throw std::invalid_argument("agent.dt = " + std::to_string(agent.dt) +
+                                  " differs from the task's step, " + std::to_string(task.dt) +
+                                  " s (Pendulum-v1's dt)");
+    return Pendulum(task);
+  }
   [[nodiscard]] Noise makeNoise(double /*dt*/) const { return Noise(noise); }
 };
 

@@ -21,26 +21,40 @@
 //     void afterTrial(Agent&, TaskType&, const TrialStats&,
 //         const std::optional<std::filesystem::path>& out);  // e.g. trajectories
 //     void addSummary(JsonObject&, const TaskType&);        // extra summary keys
+//     std::vector<std::string> modelFiles() const;          // files of the run identity
+//     void addRunCounters(std::vector<std::pair<std::string, std::uint64_t>>&,
+//                         const TaskType&) const;           // summary counters so far,
+//     void restoreRunCounters(const std::map<std::string, std::uint64_t>&);  // kept in
+//                                                           // checkpoints, restored on resume
 //   };
 // and main() is `return runLearningProgram<Setup>(argc, argv);`.
 //
 // Flags: --seed, --trials, --growth ae|a|none, --config FILE.yaml, --out DIR,
-// --progress, --eval N, --checkpoint-every N, --resume FILE, --help (which
-// lists every config key with its current default). Flags override the config file. Everything (flags, the
-// config file, the task's, the agent's and the noise's parameters) is
-// validated before --out is created; a bad flag or config exits with status
-// 2 and a message, an error during the run with status 1.
+// --progress, --eval N, --checkpoint-every N, --resume FILE, --extend-trials,
+// --help (which lists every config key with its current default). Flags
+// override the config file; their numbers are read by the config's parser
+// (number_parse.hpp). Everything (flags, the config file, the task's, the
+// agent's and the noise's parameters, the trial length, the resume checks)
+// is validated before anything is written into --out; a bad flag, config,
+// --out or --resume exits with status 2 and a message, an error during the
+// run with status 1. The run folder is locked (run_lock.hpp) from its first
+// check until the process exits.
 //
 // Outputs in --out: config.yaml (the resolved parameters: rerunning with
-// `--config config.yaml` repeats the run), monitor.csv (one row per trial),
+// `--config config.yaml` repeats the run), run-identity.txt (run_identity.hpp;
+// also in every checkpoint's info block), monitor.csv (one row per trial),
 // summary.json (at the end; see runWith below for the fields),
 // checkpoints/checkpoint-<trial>.aegc (aegsbfn::io agent checkpoints: every
 // --checkpoint-every trials and after the last trial; the newest 5 are kept).
-// --resume FILE --out DIR continues the run in DIR from the checkpoint FILE:
-// monitor.csv is cut back to the checkpoint's trial and appended to, and the
-// run goes on until run.trials trials in all (--trials counts the whole run),
-// repeating exactly the rows an uninterrupted run writes (except the wall
-// clock column t).
+// --resume FILE --out DIR continues the run in DIR from the checkpoint FILE
+// (parameters from DIR/config.yaml unless --config is given): a checkpoint
+// of another run, parameters other than the run's, or a --trials below the
+// checkpoint's trial (or other than run.trials without --extend-trials) is
+// refused, naming each difference; else monitor.csv is cut back to the
+// checkpoint's trial (a torn last row dropped) and appended to, the Setup's
+// summary counters are restored from the checkpoint, and the run goes on
+// until run.trials trials in all, repeating exactly the rows and the summary
+// an uninterrupted run writes (except the wall-clock fields).
 // Seeds: the agent's stream is RandomStream(seed); trial k starts from
 // train()'s reset stream for (seed, k); greedy evaluation episode k from
 // RandomStream(seed, kEvalStream).split(k), so evaluation never replays a
@@ -55,11 +69,16 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
+#include <variant>
 #include <vector>
+
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
@@ -73,9 +92,13 @@
 #include "aegsbfn/io/monitor_writer.hpp"
 #include "aegsbfn/learning/actor_critic.hpp"
 #include "aegsbfn/learning/train.hpp"
+#include "common/number_parse.hpp"
 #include "common/parameter_table.hpp"
 #include "common/progress_display.hpp"
+#include "common/run_identity.hpp"
+#include "common/run_lock.hpp"
 #include "common/run_outputs.hpp"
+#include "common/startup_note.hpp"
 
 namespace aegsbfn::examples {
 
@@ -161,6 +184,8 @@ struct RunConfig {
     t.add("run.trials", &trials, "learning trials (--trials)");
     t.add("run.growth", &growth, "growth policy of both networks (--growth)", {"ae", "a", "none"});
     t.add("run.eval", &evalEpisodes, "greedy evaluation episodes after learning (--eval)");
+    t.atLeast("run.trials", 0);
+    t.atLeast("run.eval", 0);
   }
 };
 
@@ -290,6 +315,7 @@ EvalResult evaluateGreedy(Agent& agent, T& task, std::int64_t n, std::uint64_t s
 struct CheckpointConfig {
   std::int64_t every = 0;            ///< trials between checkpoints (0: only the last)
   std::optional<std::string> resume; ///< checkpoint file to continue from
+  bool extendTrials = false;         ///< --extend-trials: a resume may change run.trials
 };
 
 /// Fraction of successes among the last n entries (NaN when empty).
@@ -301,6 +327,41 @@ inline double successRateOfLast(const std::vector<bool>& history, std::size_t n)
   return double(ok) / double(k);
 }
 
+/// Most steps one trial may have: the trial length is checked against it
+/// before the task (and its per-trial buffers) is built.
+inline constexpr double kMaxStepsPerTrial = 1e6;
+
+/// Refuses task.max_steps or task.trial_seconds / agent.dt above
+/// kMaxStepsPerTrial, naming the parameter (other values are the task's to check).
+inline void checkTrialLength(const ParameterTable& table, double agentDt) {
+  auto number = [](double v) {  // whole numbers in digits, not "1e+12"
+    return v == std::floor(v) && std::abs(v) < 1e18 ? std::to_string(static_cast<long long>(v))
+                                                     : io::formatNumber(v);
+  };
+  if (const auto* e = table.find("task.trial_seconds"); e && agentDt > 0.0) {
+    if (const auto* const* seconds = std::get_if<double*>(&e->target)) {
+      const double steps = **seconds / agentDt;
+      if (**seconds > 0.0 && !(steps <= kMaxStepsPerTrial))
+        throw UsageError("task.trial_seconds = " + number(**seconds) + " s is " + number(steps) +
+                         " steps of agent.dt = " + number(agentDt) + " s; a trial has at most " +
+                         number(kMaxStepsPerTrial) + " steps (task.trial_seconds <= " +
+                         number(kMaxStepsPerTrial * agentDt) + " s at this agent.dt)");
+    }
+  }
+  if (const auto* e = table.find("task.max_steps")) {
+    double steps = 0.0;
+    std::visit(
+        [&](auto* p) {
+          if constexpr (std::is_arithmetic_v<std::remove_pointer_t<decltype(p)>>)
+            steps = double(*p);
+        },
+        e->target);
+    if (steps > kMaxStepsPerTrial)
+      throw UsageError("task.max_steps = " + number(steps) + "; a trial has at most " +
+                       number(kMaxStepsPerTrial) + " steps");
+  }
+}
+
 namespace detail {
 
 template <class Setup, class AG, class CG>
@@ -308,7 +369,9 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
             const std::optional<std::string>& outDir, bool progress,
             const CheckpointConfig& ckpt) {
   using Agent = AgentFor<Setup, AG, CG>;
-  // Validation: everything is built before anything is written.
+  // Validation: everything is built and checked before anything is written.
+  checkTrialLength(table, setup.agent.dt);
+  std::optional<StartupNote> note(std::in_place, Setup::program, "building the task (task.*)");
   typename Setup::TaskType task = [&] {
     try {
       return setup.makeTask();
@@ -316,7 +379,9 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
       throw UsageError(std::string("task parameters: ") + e.what());
     }
   }();
+  note.emplace(Setup::program, "building the agent (agent.*, noise.*)");
   Agent agent = makeAgent<Setup, AG, CG>(setup, setup.agent, run.seed);
+  note.reset();
   if (run.trials < 0) throw UsageError("run.trials must be >= 0, got " + std::to_string(run.trials));
   if (run.evalEpisodes < 0)
     throw UsageError("run.eval must be >= 0, got " + std::to_string(run.evalEpisodes));
@@ -324,34 +389,8 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
     throw UsageError("--checkpoint-every must be >= 0, got " + std::to_string(ckpt.every));
   if (ckpt.resume && !outDir)
     throw UsageError("--resume needs --out, the folder of the run to continue");
-  std::filesystem::path out;
-  if (outDir) {
-    out = *outDir;
-    std::error_code ec;
-    if (std::filesystem::exists(out, ec) && !std::filesystem::is_directory(out, ec))
-      throw UsageError("--out " + out.string() + " exists and is not a folder");
-    if (ckpt.resume) {
-      if (!std::filesystem::exists(out / "monitor.csv", ec))
-        throw UsageError("--resume: --out " + out.string() + " holds no monitor.csv to continue");
-    } else {
-      for (const char* f : {"monitor.csv", "summary.json", "config.yaml"})
-        if (std::filesystem::exists(out / f, ec))
-          throw UsageError("--out " + out.string() + " already holds a run (" + f +
-                           "); choose a new folder");
-    }
-  }
-  if (ckpt.resume) {
-    try {
-      io::loadAgentCheckpoint(*ckpt.resume, agent);
-    } catch (const std::exception& e) {
-      throw UsageError("--resume " + *ckpt.resume + ": " + e.what());
-    }
-  }
-  if constexpr (requires { setup.beforeTraining(agent, task, std::optional<std::filesystem::path>{}); }) {
-    const std::optional<int> status = setup.beforeTraining(
-        agent, task, outDir ? std::optional<std::filesystem::path>(out) : std::nullopt);
-    if (status) return *status;
-  }
+  if (ckpt.extendTrials && !ckpt.resume)
+    throw UsageError("--extend-trials needs --resume (it changes run.trials of a run it continues)");
 
   const std::string taskName = [&] {
     if constexpr (requires { task.name(); })
@@ -359,6 +398,128 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
     else
       return std::string(Setup::program);
   }();
+  std::vector<std::string> modelFiles;
+  if constexpr (requires { setup.modelFiles(); }) modelFiles = setup.modelFiles();
+  const RunIdentity identity = [&] {
+    try {
+      return makeRunIdentity(Setup::program, taskName, table, modelFiles);
+    } catch (const std::runtime_error& e) {
+      throw UsageError(e.what());
+    }
+  }();
+  auto runCounters = [&] {
+    std::vector<std::pair<std::string, std::uint64_t>> c;
+    if constexpr (requires { setup.addRunCounters(c, task); }) setup.addRunCounters(c, task);
+    return c;
+  };
+
+  // The run folder: checked and locked before anything is written into it.
+  std::filesystem::path out;
+  std::optional<RunFolderLock> lock;
+  if (outDir) {
+    if (outDir->empty()) throw UsageError("--out: the folder name is empty");
+    out = *outDir;
+    std::error_code ec;
+    const bool exists = std::filesystem::exists(out, ec);
+    if (ec) throw UsageError("--out " + out.string() + ": " + ec.message());
+    if (exists && !std::filesystem::is_directory(out, ec))
+      throw UsageError("--out " + out.string() + " exists and is not a folder");
+    if (!exists && ckpt.resume)
+      throw UsageError("--resume: --out " + out.string() + " does not exist");
+    if (!exists && !std::filesystem::create_directories(out, ec) && ec)
+      throw UsageError("--out " + out.string() + ": cannot create the folder: " + ec.message());
+    try {
+      lock.emplace(out);
+    } catch (const std::runtime_error& e) {
+      throw UsageError(std::string("--out ") + e.what());
+    }
+    if (::access(out.c_str(), W_OK) != 0)
+      throw UsageError("--out " + out.string() + ": the folder is not writable");
+    if (ckpt.resume) {
+      for (const char* f : {"monitor.csv", "config.yaml", kRunIdentityFile})
+        if (!std::filesystem::exists(out / f, ec))
+          throw UsageError("--resume: --out " + out.string() + " holds no " + f +
+                           " (not a run folder of this version)");
+    } else {
+      for (const char* f : {"monitor.csv", "summary.json", "config.yaml", kRunIdentityFile})
+        if (std::filesystem::exists(out / f, ec))
+          throw UsageError("--out " + out.string() + " already holds a run (" + f +
+                           "); choose a new folder");
+    }
+  }
+
+  // Resume: the checkpoint, the folder and this invocation must be one run.
+  std::optional<io::MonitorLog> keptLog;
+  if (ckpt.resume) {
+    note.emplace(Setup::program, "reading the checkpoint " + *ckpt.resume);
+    CheckpointRunInfo info;
+    try {
+      const std::vector<std::uint8_t> bytes = io::readFileBytes(*ckpt.resume);
+      io::decodeAgentCheckpoint(bytes, *ckpt.resume, agent);
+      info = readCheckpointRunInfo(bytes, *ckpt.resume);
+    } catch (const std::exception& e) {
+      throw UsageError("--resume " + *ckpt.resume + ": " + e.what());
+    }
+    note.reset();
+    const std::filesystem::path idFile = out / kRunIdentityFile;
+    const RunIdentity folder = [&] {
+      try {
+        return readRunIdentity(idFile);
+      } catch (const std::runtime_error& e) {
+        throw UsageError(std::string("--resume: ") + e.what());
+      }
+    }();
+    if (info.identity.entries.empty())
+      throw UsageError("--resume " + *ckpt.resume +
+                       ": the checkpoint holds no run identity, so it cannot be matched to " +
+                       idFile.string());
+    std::string problems;
+    auto report = [&](const std::vector<std::string>& lines, const std::string& what) {
+      if (lines.empty()) return;
+      problems += "\n" + what + ":";
+      for (const auto& l : lines) problems += "\n" + l;
+    };
+    report(identityDifferences(info.identity, "the checkpoint", folder, idFile.string()),
+           "--resume " + *ckpt.resume + " is a checkpoint of another run than " + out.string());
+    report(identityDifferences(identity, "this invocation", folder, idFile.string()),
+           "this invocation's parameters differ from the run in " + out.string() +
+               " (--resume without --config reads " + (out / "config.yaml").string() + ")");
+    const std::uint64_t done = agent.counters().trials;
+    if (std::uint64_t(run.trials) < done)
+      problems += "\nrun.trials (--trials) = " + std::to_string(run.trials) +
+                  " is below the checkpoint's trial " + std::to_string(done) +
+                  "; a resume cannot undo trials";
+    else if (identity.value(kTrialsKey) != folder.value(kTrialsKey) && !ckpt.extendTrials)
+      problems += "\nrun.trials (--trials) = " + std::to_string(run.trials) + ", the run in " +
+                  out.string() + " has " + folder.value(kTrialsKey).value_or("nothing") +
+                  "; pass --extend-trials to change the length of the run";
+    for (const auto& [name, value] : runCounters())
+      if (!info.counters.contains(name))
+        problems += "\nthe checkpoint holds no counter." + name + " for summary.json";
+    try {
+      keptLog = io::readMonitor(out / "monitor.csv", io::MonitorTail::DropTorn);
+    } catch (const std::runtime_error& e) {
+      problems += std::string("\n") + e.what();
+    }
+    if (keptLog) {
+      std::erase_if(keptLog->rows, [&](const io::MonitorRow& r) { return r.trial > done; });
+      bool inOrder = keptLog->rows.size() == done;
+      for (std::size_t k = 0; inOrder && k < keptLog->rows.size(); ++k)
+        inOrder = keptLog->rows[k].trial == k + 1;
+      if (!inOrder)
+        problems += "\n" + (out / "monitor.csv").string() + " holds " +
+                    std::to_string(keptLog->rows.size()) + " rows up to trial " +
+                    std::to_string(done) + ", expected trials 1 to " + std::to_string(done);
+    }
+    if (!problems.empty()) throw UsageError("--resume refused (nothing changed):" + problems);
+    if constexpr (requires { setup.restoreRunCounters(info.counters); })
+      setup.restoreRunCounters(info.counters);
+  }
+  if constexpr (requires { setup.beforeTraining(agent, task, std::optional<std::filesystem::path>{}); }) {
+    const std::optional<int> status = setup.beforeTraining(
+        agent, task, outDir ? std::optional<std::filesystem::path>(out) : std::nullopt);
+    if (status) return *status;
+  }
 
   // Outputs.
   std::optional<io::MonitorWriter> monitor;
@@ -368,10 +529,6 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
   const std::uint64_t done = agent.counters().trials;
   if (outDir && ckpt.resume) {
     const io::MonitorLog kept = io::truncateMonitor(out / "monitor.csv", done);
-    if (kept.rows.size() != done)
-      throw UsageError("--resume: " + (out / "monitor.csv").string() + " holds " +
-                       std::to_string(kept.rows.size()) + " rows up to trial " +
-                       std::to_string(done) + ", expected one per trial");
     for (const io::MonitorRow& r : kept.rows) {
       history.push_back(r.success);
       if (r.success) {
@@ -380,9 +537,13 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
       }
     }
     monitor.emplace(io::MonitorWriter::append(out / "monitor.csv", kept.tStart));
+    if (ckpt.extendTrials) {  // the run's new length, in both records of the folder
+      writeTextAtomically(out / "config.yaml", table.toYaml());
+      writeTextAtomically(out / kRunIdentityFile, identity.text());
+    }
   } else if (outDir) {
-    std::filesystem::create_directories(out);
     writeTextAtomically(out / "config.yaml", table.toYaml());
+    writeTextAtomically(out / kRunIdentityFile, identity.text());
     monitor.emplace(out / "monitor.csv", taskName);
   }
   std::optional<io::CheckpointDirectory> checkpoints;
@@ -395,7 +556,9 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
   ProgressDisplay display(std::int64_t(agent.counters().trials), run.trials, progress);
   auto saveCheckpoint = [&] {
     if (checkpoints)
-      checkpoints->save(agent.counters().trials, io::encodeAgentCheckpoint(agent, elapsed()));
+      checkpoints->save(agent.counters().trials,
+                        withRunIdentity(io::encodeAgentCheckpoint(agent, elapsed()), identity,
+                                        runCounters()));
   };
   auto onTrial = [&](const TrialStats& s) {
     const bool ok = s.success.value_or(false);
@@ -481,14 +644,14 @@ int runLearningProgram(int argc, char** argv, Setup setup = {}) {
     setup.declare(table);
 
     CLI::App app(Setup::summary, Setup::program);
-    std::optional<std::uint64_t> seed;
-    std::optional<std::int64_t> trials, evalEpisodes;
+    // Numbers are taken as text and read by the config's parser (the same
+    // range checks and messages as in a YAML file).
+    std::optional<std::string> seed, trials, evalEpisodes, every;
     std::optional<std::string> growth, configPath, outDir;
     bool progress = false;
     CheckpointConfig ckpt;
     app.add_option("--seed", seed, "root seed of every random stream (run.seed)");
-    app.add_option("--trials", trials, "number of learning trials (run.trials)")
-        ->check(CLI::NonNegativeNumber);
+    app.add_option("--trials", trials, "number of learning trials (run.trials)");
     app.add_option("--growth", growth,
                    "growth policy of both networks (run.growth): ae = AE-GSBFN (allocation and "
                    "elimination), a = A-GSBFN (allocation only), none = a fixed grid of units")
@@ -504,16 +667,18 @@ int runLearningProgram(int argc, char** argv, Setup setup = {}) {
                  "show trial, return, success rate, units, trials/s and ETA on stderr (one live "
                  "line on a terminal, plain lines otherwise)");
     app.add_option("--eval", evalEpisodes,
-                   "greedy evaluation episodes after learning (run.eval), from their own seeds")
-        ->check(CLI::NonNegativeNumber);
-    app.add_option("--checkpoint-every", ckpt.every,
+                   "greedy evaluation episodes after learning (run.eval), from their own seeds");
+    app.add_option("--checkpoint-every", every,
                    "save an agent checkpoint into OUT/checkpoints every N trials (0: only after "
-                   "the last trial; the newest 5 are kept)")
-        ->check(CLI::NonNegativeNumber);
+                   "the last trial; the newest 5 are kept)");
     app.add_option("--resume", ckpt.resume,
-                   "continue the run in --out from this checkpoint (same config: pass --config "
-                   "OUT/config.yaml); --trials counts the whole run")
+                   "continue the run in --out from this checkpoint of it; without --config the "
+                   "parameters are read from OUT/config.yaml; any difference from the run's "
+                   "(OUT/run-identity.txt) is refused; --trials counts the whole run")
         ->check(CLI::ExistingFile);
+    app.add_flag("--extend-trials", ckpt.extendTrials,
+                 "with --resume: allow a --trials other than the run's (not below the "
+                 "checkpoint's trial); config.yaml and run-identity.txt get the new value");
     if constexpr (requires { setup.addFlags(app); }) setup.addFlags(app);
     app.footer("Config keys (YAML sections agent, run, task, noise) with their defaults:\n" +
                table.describe());
@@ -523,17 +688,26 @@ int runLearningProgram(int argc, char** argv, Setup setup = {}) {
       return app.exit(e) == 0 ? 0 : 2;
     }
 
-    if (configPath) {
-      try {
+    try {
+      if (configPath) {
         table.load(*configPath);
-      } catch (const std::runtime_error& e) {
-        throw UsageError(e.what());
+      } else if (ckpt.resume && outDir && !outDir->empty() &&
+                 std::filesystem::is_regular_file(std::filesystem::path(*outDir) / "config.yaml")) {
+        table.load((std::filesystem::path(*outDir) / "config.yaml").string());
       }
+      if (seed) table.setFromText("run.seed", *seed, "--seed");
+      if (trials) table.setFromText("run.trials", *trials, "--trials");
+      if (evalEpisodes) table.setFromText("run.eval", *evalEpisodes, "--eval");
+    } catch (const std::runtime_error& e) {
+      throw UsageError(e.what());
     }
-    if (seed) run.seed = *seed;
-    if (trials) run.trials = *trials;
+    if (every) {
+      std::string why;
+      const auto n = parseWholeNumber<std::int64_t>(*every, 0, INT64_MAX, why);
+      if (!n) throw UsageError("--checkpoint-every: " + why);
+      ckpt.every = *n;
+    }
     if (growth) run.growth = *growth;
-    if (evalEpisodes) run.evalEpisodes = *evalEpisodes;
     if (run.growth != "ae" && run.growth != "a" && run.growth != "none")
       throw UsageError("run.growth must be ae, a or none, got " + run.growth);
 

@@ -8,10 +8,16 @@
 //     gamma: 0.98
 //     actor_shape: [1.0, 1.0, 0.25]
 // load() checks the whole file before it changes anything: an unknown key, a
-// value of the wrong type, a word not in the list, or a file that does not
-// parse is an error naming the file, the line and the key
-// ("cfg.yaml:3: agent.gama: unknown key"). Range checks are left to the
-// parameter structs of the library, which report every problem at once.
+// value of the wrong type, a word not in the list, a number outside its
+// type's range (or below the entry's atLeast()), a key given twice, a section
+// given twice, a second YAML document, or a file that does not parse is an
+// error naming the file, the line and the key ("cfg.yaml:3: agent.gama:
+// unknown key"). setFromText() reads a command-line flag's value through the
+// same checks and gives the same message after the flag's name
+// ("--trials (run.trials): expected a whole number from 0 to ..., got '-1'");
+// numbers are read by number_parse.hpp in both paths. Other range checks are
+// left to the parameter structs of the library, which report every problem
+// at once.
 //
 // Thread safety: not thread-safe; used from main() only.
 #pragma once
@@ -19,6 +25,9 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <limits>
+#include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -27,6 +36,8 @@
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
+
+#include "common/number_parse.hpp"
 
 namespace aegsbfn::examples {
 
@@ -41,13 +52,15 @@ class ParameterTable {
     std::string help;
     std::vector<std::string> choices;  ///< allowed words for a string (empty: any)
     bool emptyAllowed = false;         ///< a list that may be empty ([] means "unset")
+    std::optional<long long> minimum;  ///< smallest whole number allowed (integer entries)
   };
 
   /// Registers a parameter. @param name "key" or "section.key".
   void add(std::string name, Target target, std::string help,
            std::vector<std::string> choices = {}) {
     if (find(name) != nullptr) throw std::logic_error("ParameterTable: duplicate name " + name);
-    entries_.push_back(Entry{std::move(name), target, std::move(help), std::move(choices)});
+    entries_.push_back(
+        Entry{std::move(name), target, std::move(help), std::move(choices), false, std::nullopt});
   }
 
   /// Registers a list parameter that may be empty (`[]`), for lists whose
@@ -55,6 +68,27 @@ class ParameterTable {
   void addOptionalList(std::string name, std::vector<double>* target, std::string help) {
     add(std::move(name), target, std::move(help));
     entries_.back().emptyAllowed = true;
+  }
+
+  /// Sets the smallest value of an integer entry (checked in load() and setFromText()).
+  void atLeast(const std::string& name, long long minimum) {
+    for (Entry& e : entries_)
+      if (e.name == name) {
+        e.minimum = minimum;
+        return;
+      }
+    throw std::logic_error("ParameterTable::atLeast: no entry " + name);
+  }
+
+  /// Sets one entry from a command-line flag's text, through load()'s checks.
+  /// Throws std::runtime_error "<flag> (<name>): <problem>".
+  void setFromText(const std::string& name, const std::string& text, const std::string& flag) {
+    const Entry* entry = find(name);
+    if (entry == nullptr) throw std::logic_error("ParameterTable::setFromText: no entry " + name);
+    const YAML::Node value(text);
+    const std::string bad = validate(*entry, value);
+    if (!bad.empty()) throw std::runtime_error(flag + " (" + name + "): " + bad);
+    assign(*entry, value);
   }
 
   [[nodiscard]] const std::vector<Entry>& entries() const noexcept { return entries_; }
@@ -68,14 +102,19 @@ class ParameterTable {
   /// Reads a YAML file; throws std::runtime_error "<file>:<line>: <key>: <problem>"
   /// listing every problem. Nothing is assigned unless the whole file is valid.
   void load(const std::string& path) {
-    YAML::Node root;
+    std::vector<YAML::Node> documents;
     try {
-      root = YAML::LoadFile(path);
+      documents = YAML::LoadAllFromFile(path);
     } catch (const YAML::BadFile&) {
       throw std::runtime_error(path + ": cannot open the config file");
     } catch (const YAML::ParserException& e) {
       throw std::runtime_error(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
     }
+    if (documents.size() > 1)
+      throw std::runtime_error(path + ":" + std::to_string(secondDocumentLine(path, documents[1])) +
+                               ": a second YAML document; a config file holds one");
+    if (documents.empty()) return;  // an empty file sets nothing
+    const YAML::Node root = documents[0];
     std::vector<std::pair<const Entry*, YAML::Node>> assignments;
     std::string problems;
     auto problem = [&](const YAML::Node& node, const std::string& key, const std::string& what) {
@@ -87,14 +126,25 @@ class ParameterTable {
       problem(root, "(top level)", "expected a mapping of keys to values");
       throw std::runtime_error(problems);
     }
+    std::map<std::string, int> seen;  // key or section -> line it was first given on
+    auto firstTime = [&](const std::string& name, const YAML::Node& keyNode, const char* what) {
+      const int line = keyNode.Mark().line + 1;
+      const auto [it, inserted] = seen.emplace(name, line);
+      if (!inserted)
+        problem(keyNode, name,
+                std::string(what) + " (first at line " + std::to_string(it->second) + ")");
+      return inserted;
+    };
     for (const auto& item : root) {
       const std::string key = item.first.Scalar();  // "" for a non-scalar key: unknown
       if (item.second.IsMap()) {
+        if (!firstTime(key, item.first, "repeated section")) continue;
         for (const auto& inner : item.second) {
           const std::string name = key + "." + inner.first.Scalar();
-          check(name, inner.first, inner.second, assignments, problem);
+          if (firstTime(name, inner.first, "duplicate key"))
+            check(name, inner.first, inner.second, assignments, problem);
         }
-      } else {
+      } else if (firstTime(key, item.first, "duplicate key")) {
         check(key, item.first, item.second, assignments, problem);
       }
     }
@@ -123,6 +173,15 @@ class ParameterTable {
     if (!section.empty()) out << YAML::EndMap;
     out << YAML::EndMap;
     return std::string(out.c_str()) + "\n";
+  }
+
+  /// The current value of an entry as YAML flow text (17 significant digits).
+  [[nodiscard]] static std::string valueText(const Entry& e) {
+    YAML::Emitter value;
+    value.SetDoublePrecision(17);
+    value << YAML::Flow;
+    emit(value, e.target);
+    return value.c_str();
   }
 
   /// One line per parameter: name, current value, description.
@@ -161,29 +220,30 @@ class ParameterTable {
     assignments.emplace_back(entry, value);
   }
 
-  static bool parseDouble(const YAML::Node& n, double& out) {
-    if (!n.IsScalar()) return false;
-    const std::string& s = n.Scalar();
-    if (s == ".inf" || s == "-.inf" || s == ".nan" || s == ".NaN") return false;
-    try {
-      std::size_t used = 0;
-      out = std::stod(s, &used);
-      return used == s.size() && std::isfinite(out);
-    } catch (const std::exception&) {
-      return false;
+  /// Line (1-based) where the second document of a file starts.
+  static int secondDocumentLine(const std::string& path, const YAML::Node& second) {
+    if (second.Mark().line >= 0 && second.IsDefined() && !second.IsNull())
+      return second.Mark().line + 1;
+    std::ifstream in(path);  // an empty second document: its "---" marker
+    std::string text;
+    int line = 0, markers = 0, content = 0, found = 1;
+    while (std::getline(in, text)) {
+      ++line;
+      if (text.rfind("---", 0) == 0) {
+        if (++markers >= 2 || content > 0) return line;
+        found = line;
+      } else if (!text.empty() && text[0] != '#' && text[0] != ' ') {
+        ++content;
+      }
     }
+    return found;
   }
-  static bool parseInteger(const YAML::Node& n, long long& out, bool allowNegative) {
-    if (!n.IsScalar()) return false;
-    const std::string& s = n.Scalar();
-    if (s.empty() || (!allowNegative && s[0] == '-')) return false;
-    try {
-      std::size_t used = 0;
-      out = std::stoll(s, &used, 10);
-      return used == s.size();
-    } catch (const std::exception&) {
-      return false;
-    }
+
+  template <class Int>
+  static std::optional<Int> parseInteger(const Entry& e, const std::string& s, std::string& why) {
+    Int lo = std::numeric_limits<Int>::min();
+    if (e.minimum && *e.minimum > static_cast<long long>(lo)) lo = static_cast<Int>(*e.minimum);
+    return parseWholeNumber<Int>(s, lo, std::numeric_limits<Int>::max(), why);
   }
   static bool parseBool(const YAML::Node& n, bool& out) {
     if (!n.IsScalar()) return false;
@@ -195,23 +255,22 @@ class ParameterTable {
 
   // Returns "" if value suits the entry, else what was wrong.
   static std::string validate(const Entry& e, const YAML::Node& value) {
-    const std::string got = value.IsScalar() ? "'" + value.Scalar() + "'"
+    const std::string got = value.IsScalar()     ? "'" + value.Scalar() + "'"
                             : value.IsSequence() ? std::string("a list")
                             : value.IsMap()      ? std::string("a mapping")
                                                  : std::string("nothing");
-    double d = 0;
-    long long i = 0;
     bool b = false;
+    std::string why;
     return std::visit(
         [&](auto* p) -> std::string {
           using T = std::remove_pointer_t<decltype(p)>;
           if constexpr (std::is_same_v<T, double>) {
-            return parseDouble(value, d) ? "" : "expected a finite number, got " + got;
-          } else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, std::int64_t>) {
-            return parseInteger(value, i, true) ? "" : "expected an integer, got " + got;
-          } else if constexpr (std::is_same_v<T, std::uint64_t>) {
-            return parseInteger(value, i, false) ? ""
-                                                 : "expected a non-negative integer, got " + got;
+            if (!value.IsScalar()) return "expected a finite number, got " + got;
+            return parseRealNumber(value.Scalar(), why) ? "" : why;
+          } else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, std::int64_t> ||
+                               std::is_same_v<T, std::uint64_t>) {
+            if (!value.IsScalar()) return "expected a whole number, got " + got;
+            return parseInteger<T>(e, value.Scalar(), why) ? "" : why;
           } else if constexpr (std::is_same_v<T, bool>) {
             return parseBool(value, b) ? "" : "expected true or false, got " + got;
           } else if constexpr (std::is_same_v<T, std::string>) {
@@ -227,9 +286,12 @@ class ParameterTable {
               return std::string(e.emptyAllowed ? "expected a list of numbers, got "
                                                 : "expected a non-empty list of numbers, got ") +
                      got;
-            for (std::size_t k = 0; k < value.size(); ++k)
-              if (!parseDouble(value[k], d))
+            for (std::size_t k = 0; k < value.size(); ++k) {
+              if (!value[k].IsScalar())
                 return "entry " + std::to_string(k) + ": expected a finite number";
+              if (!parseRealNumber(value[k].Scalar(), why))
+                return "entry " + std::to_string(k) + ": " + why;
+            }
             return "";
           }
         },
@@ -240,12 +302,10 @@ class ParameterTable {
     std::visit(
         [&](auto* p) {
           using T = std::remove_pointer_t<decltype(p)>;
-          double d = 0;
-          long long i = 0;
           bool b = false;
+          std::string why;
           if constexpr (std::is_same_v<T, double>) {
-            parseDouble(value, d);
-            *p = d;
+            *p = *parseRealNumber(value.Scalar(), why);
           } else if constexpr (std::is_same_v<T, bool>) {
             parseBool(value, b);
             *p = b;
@@ -253,13 +313,10 @@ class ParameterTable {
             *p = value.Scalar();
           } else if constexpr (std::is_same_v<T, std::vector<double>>) {
             p->clear();
-            for (std::size_t k = 0; k < value.size(); ++k) {
-              parseDouble(value[k], d);
-              p->push_back(d);
-            }
+            for (std::size_t k = 0; k < value.size(); ++k)
+              p->push_back(*parseRealNumber(value[k].Scalar(), why));
           } else {
-            parseInteger(value, i, true);
-            *p = static_cast<T>(i);
+            *p = *parseInteger<T>(e, value.Scalar(), why);
           }
         },
         e.target);

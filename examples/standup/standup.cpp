@@ -29,9 +29,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <numbers>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "aegsbfn/io/agent_checkpoint.hpp"
 #include "common/learning_program.hpp"
@@ -267,9 +270,27 @@ struct StandUpSetup {
     if (!*trialsCsv) throw std::runtime_error("cannot write trials.csv");
   }
 
+  // The run's counters at a checkpoint, restored by --resume (the task's own
+  // count only the trials of this invocation), and the model files of the run identity.
+  void addRunCounters(std::vector<std::pair<std::string, std::uint64_t>>& c,
+                      const StandUpTask& t) const {
+    c.emplace_back("action_clips", clipsBefore + std::uint64_t(t.actionClips()));
+    c.emplace_back("target_clamps", clampsBefore + std::uint64_t(t.targetClamps()));
+    c.emplace_back("first_success_trial", firstSuccess.value_or(0));
+  }
+  void restoreRunCounters(const std::map<std::string, std::uint64_t>& c) {
+    clipsBefore = c.at("action_clips");
+    clampsBefore = c.at("target_clamps");
+    if (c.at("first_success_trial") > 0) firstSuccess = c.at("first_success_trial");
+  }
+  [[nodiscard]] std::vector<std::string> modelFiles() const {
+    return {task.robotUrdf, task.chairUrdf};
+  }
+  std::uint64_t clipsBefore = 0, clampsBefore = 0;
+
   void addSummary(JsonObject& j, const StandUpTask& t) const {
-    j.add("action_clips", static_cast<unsigned long long>(t.actionClips()))
-        .add("target_clamps", static_cast<unsigned long long>(t.targetClamps()))
+    j.add("action_clips", static_cast<unsigned long long>(clipsBefore + t.actionClips()))
+        .add("target_clamps", static_cast<unsigned long long>(clampsBefore + t.targetClamps()))
         .add("noise", noise.v1 > noise.v0 ? "low-pass Gaussian, value-scaled" : "low-pass Gaussian");
   }
 };

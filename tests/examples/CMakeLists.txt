@@ -13,6 +13,19 @@ target_compile_definitions(test_learning_programs PRIVATE
   AEGSBFN_MOUNTAINCAR_EXE="$<TARGET_FILE:aegsbfn-mountaincar>")
 add_dependencies(test_learning_programs aegsbfn-pendulum aegsbfn-mountaincar)
 
+aegsbfn_add_test(test_run_folder SOURCES test_run_folder.cpp LIBS aegsbfn_examples_common)
+target_compile_definitions(test_run_folder PRIVATE
+  AEGSBFN_PENDULUM_EXE="$<TARGET_FILE:aegsbfn-pendulum>"
+  AEGSBFN_MOUNTAINCAR_EXE="$<TARGET_FILE:aegsbfn-mountaincar>"
+  AEGSBFN_SWINGUP_EXE="$<TARGET_FILE:aegsbfn-swingup>"
+  AEGSBFN_MAZE_EXE="$<TARGET_FILE:aegsbfn-maze>")
+add_dependencies(test_run_folder aegsbfn-pendulum aegsbfn-mountaincar aegsbfn-swingup aegsbfn-maze)
+if(TARGET aegsbfn::simbody)
+  target_compile_definitions(test_run_folder PRIVATE
+    AEGSBFN_STANDUP_EXE="$<TARGET_FILE:aegsbfn-standup>")
+  add_dependencies(test_run_folder aegsbfn-standup)
+endif()
+
 if(TARGET aegsbfn::simbody)
   aegsbfn_add_test(test_standup SOURCES test_standup.cpp
                    LIBS aegsbfn_examples_common aegsbfn::simbody LABELS unit simbody)

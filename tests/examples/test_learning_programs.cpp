@@ -3,6 +3,7 @@
 // handling (non-zero exit, no --out folder) and the run outputs.
 #include <catch2/catch.hpp>
 
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +20,7 @@
 #include "classic/pendulum_setup.hpp"
 #include "classic/swingup_setup.hpp"
 #include "common/learning_program.hpp"
+#include "common/number_parse.hpp"
 #include "common/parameter_table.hpp"
 #include "test_types.hpp"
 
@@ -239,6 +241,104 @@ TEST_CASE("ParameterTable: only an optional list may be empty, and [] round-trip
   { std::ofstream(f) << "task:\n  range: 3\n"; }
   CHECK_THROWS_WITH(t.load(f.string()),
                     Catch::Contains("task.range: expected a list of numbers, got '3'"));
+  fs::remove(f);
+}
+
+TEST_CASE(
+    "number parser: whole numbers exact in their type's range, reals finite; no wrap or "
+    "saturation",
+    "[programs][config]") {
+  std::string why;
+  CHECK(parseWholeNumber<std::uint64_t>("18446744073709551615", 0, UINT64_MAX, why) == UINT64_MAX);
+  CHECK_FALSE(parseWholeNumber<std::uint64_t>("18446744073709551616", 0, UINT64_MAX, why));
+  CHECK(why ==
+        "expected a whole number from 0 to 18446744073709551615, got '18446744073709551616'");
+  CHECK_FALSE(parseWholeNumber<std::uint64_t>("-1", 0, UINT64_MAX, why));
+  CHECK(why == "expected a whole number from 0 to 18446744073709551615, got '-1'");
+  CHECK(parseWholeNumber<std::int64_t>("-9223372036854775808", INT64_MIN, INT64_MAX, why) ==
+        INT64_MIN);
+  CHECK_FALSE(parseWholeNumber<std::int64_t>("-9223372036854775809", INT64_MIN, INT64_MAX, why));
+  CHECK_FALSE(parseWholeNumber<int>("2147483648", INT32_MIN, INT32_MAX, why));
+  CHECK(why == "expected a whole number from -2147483648 to 2147483647, got '2147483648'");
+  CHECK(parseWholeNumber<std::int64_t>("7", 0, 10, why) == 7);
+  CHECK_FALSE(parseWholeNumber<std::int64_t>("11", 0, 10, why));
+  for (const char* bad : {"", "-", "1e1", "1.0", "0x10", " 1", "1 ", "+1", "--1", "1,000"}) {
+    INFO("'" << bad << "'");
+    CHECK_FALSE(parseWholeNumber<std::int64_t>(bad, 0, 100, why));
+    CHECK(why == "expected a whole number from 0 to 100, got '" + std::string(bad) + "'");
+  }
+  CHECK(parseRealNumber("0.25", why) == 0.25);
+  CHECK(parseRealNumber("-1e-3", why) == -1e-3);
+  CHECK(parseRealNumber("+2", why) == 2.0);
+  for (const char* bad : {"", "nan", "inf", "-inf", ".inf", "1e999", "1.5x", "0x1p3", "--1"}) {
+    INFO("'" << bad << "'");
+    CHECK_FALSE(parseRealNumber(bad, why));
+    CHECK_THAT(why, Catch::StartsWith("expected a finite number") &&
+                        Catch::EndsWith("got '" + std::string(bad) + "'"));
+  }
+}
+
+TEST_CASE(
+    "ParameterTable: duplicate keys, repeated sections and a second document are errors "
+    "naming FILE:LINE; flags get the same number messages",
+    "[programs][config]") {
+  double gamma = 0.9, beta = 0.1;
+  std::int64_t trials = 5;
+  int steps = 200;
+  std::uint64_t seed = 1;
+  ParameterTable t;
+  t.add("agent.gamma", &gamma, "g");
+  t.add("agent.beta", &beta, "b");
+  t.add("run.trials", &trials, "t");
+  t.add("run.seed", &seed, "s");
+  t.add("task.max_steps", &steps, "m");
+  t.atLeast("run.trials", 0);
+  const fs::path f = freshDir("dup.yaml");
+  auto problem = [&](const std::string& text) {
+    { std::ofstream(f) << text; }
+    try {
+      t.load(f.string());
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK(problem("agent:\n  gamma: 0.5\n  gamma: 0.6\n") ==
+        f.string() + ":3: agent.gamma: duplicate key (first at line 2)");
+  CHECK(problem("agent:\n  gamma: 0.5\nrun:\n  seed: 2\nagent:\n  beta: 0.2\n") ==
+        f.string() + ":5: agent: repeated section (first at line 1)");
+  CHECK(problem("agent:\n  gamma: 0.5\n---\nagent:\n  gamma: 0.6\n") ==
+        f.string() + ":4: a second YAML document; a config file holds one");
+  CHECK_THAT(problem("agent:\n  gamma: 0.5\n---\n"),
+             Catch::StartsWith(f.string() + ":3: a second YAML document"));
+  CHECK(gamma == 0.9);  // nothing assigned from any of them
+  CHECK(beta == 0.1);
+  CHECK(problem("task:\n  max_steps: 4294967496\n") ==
+        f.string() + ":2: task.max_steps: expected a whole number from -2147483648 to " +
+            "2147483647, got '4294967496'");
+  CHECK(problem("run:\n  trials: -1\n") ==
+        f.string() + ":2: run.trials: expected a whole number from 0 to 9223372036854775807, " +
+            "got '-1'");
+  CHECK(problem("agent:\n  gamma: 1e999\n") ==
+        f.string() + ":2: agent.gamma: expected a finite number within the range of a double " +
+            "(magnitude 2.2e-308 to 1.8e308, or 0), got '1e999'");
+  CHECK(steps == 200);
+  // the flag path: the same parser and the same words after the flag's name
+  CHECK_THROWS_WITH(t.setFromText("run.trials", "-1", "--trials"),
+                    "--trials (run.trials): expected a whole number from 0 to " +
+                        std::string("9223372036854775807, got '-1'"));
+  CHECK_THROWS_WITH(t.setFromText("run.seed", "-1", "--seed"),
+                    "--seed (run.seed): expected a whole number from 0 to " +
+                        std::string("18446744073709551615, got '-1'"));
+  CHECK(seed == 1);
+  t.setFromText("run.seed", "18446744073709551615", "--seed");
+  CHECK(seed == UINT64_MAX);
+  t.setFromText("run.trials", "12", "--trials");
+  CHECK(trials == 12);
+  { std::ofstream(f) << t.toYaml(); }  // the written config reads back exactly
+  seed = 3;
+  t.load(f.string());
+  CHECK(seed == UINT64_MAX);
   fs::remove(f);
 }
 

@@ -728,7 +728,7 @@ TEST_CASE("aegsbfn-standup: a short run writes every output, --resume continues 
   // b runs 3 trials, then goes back to the checkpoint at 2: both logs are cut back
   REQUIRE(run("--trials 3 --seed 7 --eval 1 --checkpoint-every 2 --out " + b.string()) == 0);
   REQUIRE(lines(b / "trials.csv").size() == 4);
-  REQUIRE(run("--trials 4 --eval 1 --config " + (b / "config.yaml").string() + " --resume " +
+  REQUIRE(run("--trials 4 --extend-trials --eval 1 --config " + (b / "config.yaml").string() + " --resume " +
               (b / "checkpoints/checkpoint-0000000002.aegc").string() + " --out " + b.string()) == 0);
   CHECK(rowsWithoutTime(b / "monitor.csv") == rowsWithoutTime(a / "monitor.csv"));
   CHECK(lines(b / "trials.csv") == trials);  // cut back to the checkpoint, then continued
@@ -743,7 +743,7 @@ TEST_CASE("aegsbfn-standup: a short run writes every output, --resume continues 
   const std::string scaled = " --config " + (cfg / "scaled.yaml").string();
   REQUIRE(run("--trials 4 --seed 7 --eval 0 --checkpoint-every 2" + scaled + " --out " + c.string()) == 0);
   REQUIRE(run("--trials 2 --seed 7 --eval 0 --checkpoint-every 2" + scaled + " --out " + d.string()) == 0);
-  REQUIRE(run("--trials 4 --eval 0 --config " + (d / "config.yaml").string() + " --resume " +
+  REQUIRE(run("--trials 4 --extend-trials --eval 0 --config " + (d / "config.yaml").string() + " --resume " +
               (d / "checkpoints/checkpoint-0000000002.aegc").string() + " --out " + d.string()) == 0);
   CHECK(rowsWithoutTime(d / "monitor.csv") == rowsWithoutTime(c / "monitor.csv"));
   CHECK(rowsWithoutTime(c / "monitor.csv") != rowsWithoutTime(a / "monitor.csv"));  // the scaling acts

@@ -1,6 +1,6 @@
 // aegsbfn/io/checkpoint_directory.hpp - a folder of rolling checkpoints:
-// "<prefix>-<trial, 10 digits>.aegc" files, of which the newest K are kept,
-// plus "<prefix>-best.aegc", written atomically (atomic_file.hpp).
+// "<prefix>-<trial, 10 digits>.aegc" files, of which the newest K (default 5)
+// are kept, plus "<prefix>-best.aegc", written atomically (atomic_file.hpp).
 //
 // On construction the folder is created if needed and stale "*.tmp" files
 // (left by a writer that was killed mid-save) are removed; only one process
@@ -76,7 +76,7 @@ listNumberedCheckpoints(const std::filesystem::path& dir, const std::string& pre
 }
 
 struct CheckpointDirectoryParams {
-  std::size_t keepLast = 3;           ///< K >= 2 numbered checkpoints kept
+  std::size_t keepLast = 5;           ///< K >= 2 numbered checkpoints kept
   std::string prefix = "checkpoint";  ///< file-name prefix, no '/'
 };
 
@@ -151,7 +151,8 @@ class CheckpointDirectory {
 /// The newest numbered checkpoint in dir that passes validate, or nullopt.
 /// @param why if given, receives one line per rejected file with its error.
 inline std::optional<std::filesystem::path> findLatestValidCheckpoint(
-    const std::filesystem::path& dir, const CheckpointValidator& validate = validateCheckpointContainer,
+    const std::filesystem::path& dir,
+    const CheckpointValidator& validate = validateCheckpointContainer,
     std::vector<std::string>* why = nullptr, const std::string& prefix = "checkpoint") {
   if (!std::filesystem::is_directory(dir)) return std::nullopt;
   const auto candidates = listNumberedCheckpoints(dir, prefix);

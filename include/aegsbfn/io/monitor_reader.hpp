@@ -6,7 +6,10 @@
 // truncateMonitor() cuts a log back to the rows of trials <= N (atomically),
 // which is what a resume from a checkpoint taken after trial N needs: rows
 // written after that checkpoint are dropped and then re-created by the
-// resumed run.
+// resumed run. A last data row without its newline (the writer was killed
+// in the middle of it) is dropped too: the writer ends every row, so such a
+// row is always one the resumed run writes again. readMonitor() with
+// MonitorTail::DropTorn reads a file the same way without changing it.
 //
 // Thread safety: pure functions over files and strings.
 #pragma once
@@ -34,7 +37,12 @@ struct MonitorLog {
   double tStart = 0.0;
   std::string envId;
   std::vector<MonitorRow> rows;
+  bool tornLastLine = false;  ///< a cut last data row was dropped (MonitorTail::DropTorn)
 };
+
+/// What a last line without a newline is: an error, or (after the header) a
+/// row cut short that is dropped.
+enum class MonitorTail { Strict, DropTorn };
 
 namespace detail {
 
@@ -148,12 +156,18 @@ T parseField(std::string_view text, const std::string& source, std::size_t line,
 }  // namespace detail
 
 /// Parses monitor.csv text. @param source the file name for messages.
-[[nodiscard]] inline MonitorLog parseMonitor(std::string_view text, const std::string& source) {
+[[nodiscard]] inline MonitorLog parseMonitor(std::string_view text, const std::string& source,
+                                             MonitorTail tail = MonitorTail::Strict) {
   MonitorLog log;
   std::size_t pos = 0, lineNo = 0;
   const auto nextLine = [&](std::string_view& line) {
     if (pos >= text.size()) return false;
     const std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos && tail == MonitorTail::DropTorn && lineNo >= 2) {
+      log.tornLastLine = true;  // a data row cut short: dropped
+      pos = text.size();
+      return false;
+    }
     if (end == std::string_view::npos) {
       // The writer ends every line; a last line without '\n' was cut short.
       detail::monitorError(source, lineNo + 1, "incomplete last line (no newline)");
@@ -203,12 +217,13 @@ T parseField(std::string_view text, const std::string& source, std::size_t line,
 }
 
 /// Reads and parses a monitor.csv file.
-[[nodiscard]] inline MonitorLog readMonitor(const std::filesystem::path& path) {
+[[nodiscard]] inline MonitorLog readMonitor(const std::filesystem::path& path,
+                                            MonitorTail tail = MonitorTail::Strict) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(concat("readMonitor: cannot open '", path.string(), "'"));
   std::ostringstream text;
   text << in.rdbuf();
-  return parseMonitor(text.str(), path.string());
+  return parseMonitor(text.str(), path.string(), tail);
 }
 
 /// The text of a whole log (first line, header, rows).
@@ -220,10 +235,11 @@ T parseField(std::string_view text, const std::string& source, std::size_t line,
   return out;
 }
 
-/// Keeps the rows of trials <= keepTrials (atomic rewrite); returns the log kept.
+/// Keeps the rows of trials <= keepTrials (atomic rewrite) and drops a last
+/// row cut short; returns the log kept.
 inline MonitorLog truncateMonitor(const std::filesystem::path& path, std::uint64_t keepTrials,
                                   FileSystem& fs = posixFileSystem()) {
-  MonitorLog log = readMonitor(path);
+  MonitorLog log = readMonitor(path, MonitorTail::DropTorn);
   std::erase_if(log.rows, [&](const MonitorRow& r) { return r.trial > keepTrials; });
   const std::string text = formatMonitor(log);
   writeFileAtomically(path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()), fs);
