@@ -12,3 +12,10 @@ aegsbfn_add_test(test_hardware
 aegsbfn_add_test(test_hardware_no_malloc SOURCES test_no_malloc.cpp LABELS unit hardware)
 target_compile_definitions(test_hardware_no_malloc PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 target_compile_options(test_hardware_no_malloc PRIVATE -UNDEBUG)
+
+# The examples of docs/hardware.md, compiled and run.
+include(${PROJECT_SOURCE_DIR}/tests/network/doc_examples.cmake)
+aegsbfn_doc_examples(${CMAKE_CURRENT_BINARY_DIR}/test_hardware_doc_examples.cpp
+  ${PROJECT_SOURCE_DIR}/docs/hardware.md)
+aegsbfn_add_test(test_hardware_docs SOURCES ${CMAKE_CURRENT_BINARY_DIR}/test_hardware_doc_examples.cpp
+  LIBS Threads::Threads LABELS unit hardware)

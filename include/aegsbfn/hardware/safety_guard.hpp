@@ -670,9 +670,8 @@ class SafetyGuard {
       counters_.velocityLimits += counts.velocity;
       counters_.accelerationLimits += counts.acceleration;
     }
-    if (mode_ == GuardMode::Ramping && !held && counts.velocity + counts.acceleration == 0 &&
-        counts.position == 0)
-      mode_ = GuardMode::Running;
+    if (mode_ == GuardMode::Ramping && !held && counts.velocity + counts.acceleration == 0)
+      mode_ = GuardMode::Running;  // caught up (a target clamped to a limit counts as reached)
     command_.positions = next_;
     HardwareStatus w = hardware_.write(command_);
     if (!w) {
