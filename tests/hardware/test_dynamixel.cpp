@@ -5,17 +5,21 @@
 // servo, slow answers, a hardware error, a device that disappears.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "aegsbfn/core/random.hpp"
+#include "aegsbfn/hardware/control_loop.hpp"
 #include "aegsbfn/hardware/dynamixel_bus.hpp"
 #include "aegsbfn/hardware/dynamixel_protocol.hpp"
+#include "aegsbfn/hardware/safety_guard.hpp"
 #include "aegsbfn/hardware/serial_port.hpp"
 #include "aegsbfn/hardware/simulated_dynamixel_chain.hpp"
 #include "test_types.hpp"
@@ -265,4 +269,54 @@ TEST_CASE("DynamixelBus: configure reports a missing servo, bad maps are rejecte
                     "SerialPort: cannot open '/nonexistent/tty': No such file or directory");
   CHECK_THROWS_WITH(SerialPort(device.path(), 12345),
                     Catch::Contains("expected a baud rate of 9600"));
+}
+
+TEST_CASE("A guarded policy that sends NaN and wild targets puts no unsafe goal on the servos",
+          "[hardware][dynamixel][guard]") {
+  using namespace std::chrono_literals;
+  dxl::SimulatedServoOptions servo;
+  aegsbfn::DynamixelBusParams map = twoJoints();
+  // The guard's limits, in ticks, are the device's safe window.
+  const Eigen::Vector2d lower(-0.6, 0.0), upper(0.6, 1.0);
+  aegsbfn::SafetyGuardParams limits;
+  limits.lower = lower;
+  limits.upper = upper;
+  limits.startWindow = 0.05;
+  {
+    dxl::PtyDynamixelDevice idle({});
+    DynamixelBus probe(SerialPort(idle.path(), 1000000), map);  // for its conversions
+    servo.safeMinTick = std::min({probe.toTick(0, lower[0]), probe.toTick(1, lower[1]),
+                                  probe.toTick(0, upper[0]), probe.toTick(1, upper[1])});
+    servo.safeMaxTick = std::max({probe.toTick(0, lower[0]), probe.toTick(1, lower[1]),
+                                  probe.toTick(0, upper[0]), probe.toTick(1, upper[1])});
+  }
+  dxl::PtyDynamixelDevice device({1, 2}, servo);
+  device.faults().corruptEvery = 7;
+  using Bus = DynamixelBus<SerialPort>;
+  aegsbfn::SafetyGuard<Bus> guard(Bus(SerialPort(device.path(), 1000000), map), limits);
+  REQUIRE(guard.configure());
+  REQUIRE(guard.activate());
+  aegsbfn::SteadyLoopClock clock;
+  aegsbfn::ControlLoop loop(guard, clock, {.period = 10ms, .maxOverrunLevel = 1000});
+  loop.start();
+  aegsbfn::RandomStream rng(aegsbfn::test::testSeed(16));
+  std::uint64_t k = 0;
+  auto policy = [&](const aegsbfn::JointState&, aegsbfn::JointCommand& c) {
+    ++k;
+    const double r = rng.uniform();
+    c.positions << 0.5 * std::sin(0.05 * double(k)), 0.5 + 0.6 * std::sin(0.03 * double(k));
+    if (r < 0.05) c.positions[1] = std::numeric_limits<double>::quiet_NaN();
+    if (r > 0.9) c.positions[0] = rng.uniform() < 0.5 ? 1e300 : -1e300;
+    return true;
+  };
+  for (int j = 0; j < 150; ++j) {
+    if (guard.mode() == aegsbfn::GuardMode::SafeHold && j % 20 == 0) loop.requestReset();
+    loop.runPeriod(policy);
+  }
+  device.stop();
+  CHECK(device.chain().goalWrites() > 100);
+  CHECK(device.chain().unsafeGoals() == 0);
+  CHECK(guard.counters().nonFiniteCommands > 0);
+  CHECK(guard.counters().positionClamps > 0);
+  CHECK(guard.hardware().counters().crcErrors > 0);
 }
