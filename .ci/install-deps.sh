@@ -12,4 +12,4 @@ apt-get update
 apt-get install -y --no-install-recommends \
   build-essential cmake clang-14 libclang-rt-14-dev \
   libeigen3-dev libsimbody-dev catch2 libbenchmark-dev \
-  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev liburdfdom-tools
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev liburdfdom-tools liburdfdom-dev

@@ -8,5 +8,11 @@ endif()
 aegsbfn_add_test(test_urdf SOURCES test_urdf_reader.cpp test_urdf_hoap1.cpp
                  test_xml_well_formed.cpp
                  LIBS aegsbfn::simbody LABELS unit simbody)
+# parseUrdf against urdfdom (liburdfdom-dev), test only: docs/model.md.
+find_package(urdfdom CONFIG QUIET)
+if(urdfdom_FOUND)
+  aegsbfn_add_test(test_urdf_urdfdom SOURCES test_urdf_urdfdom.cpp
+                   LIBS aegsbfn::simbody urdfdom::urdfdom_model LABELS unit simbody)
+endif()
 aegsbfn_add_test(test_plant SOURCES test_plant_humanoid.cpp test_plant_sagittal.cpp
                  LIBS aegsbfn::simbody LABELS unit simbody)
