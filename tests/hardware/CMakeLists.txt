@@ -19,3 +19,12 @@ aegsbfn_doc_examples(${CMAKE_CURRENT_BINARY_DIR}/test_hardware_doc_examples.cpp
   ${PROJECT_SOURCE_DIR}/docs/hardware.md)
 aegsbfn_add_test(test_hardware_docs SOURCES ${CMAKE_CURRENT_BINARY_DIR}/test_hardware_doc_examples.cpp
   LIBS Threads::Threads LABELS unit hardware)
+
+# aegsbfn-servo-sim run as a child process (when the examples are built).
+if(AEGSBFN_BUILD_EXAMPLES)
+  aegsbfn_add_test(test_servo_sim_program SOURCES test_servo_sim_program.cpp
+    LIBS Threads::Threads LABELS unit hardware)
+  target_compile_definitions(test_servo_sim_program PRIVATE
+    AEGSBFN_SERVO_SIM="$<TARGET_FILE:aegsbfn-servo-sim>")
+  add_dependencies(test_servo_sim_program aegsbfn-servo-sim)
+endif()

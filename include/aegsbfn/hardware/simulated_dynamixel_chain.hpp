@@ -135,6 +135,7 @@ class SimulatedDynamixelChain {
   [[nodiscard]] bool torque(std::size_t servo) const { return servos_[servo].torque; }
   [[nodiscard]] std::size_t size() const noexcept { return servos_.size(); }
   [[nodiscard]] std::uint64_t packets() const noexcept { return packets_; }
+  /// Goal positions received, one per servo per Sync Write.
   [[nodiscard]] std::uint64_t goalWrites() const noexcept { return goalWrites_; }
   [[nodiscard]] std::uint64_t unsafeGoals() const noexcept { return unsafeGoals_; }
 
