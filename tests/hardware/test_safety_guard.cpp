@@ -1,5 +1,5 @@
-// SafetyGuard and CommandLimiter: the reliability tests S1-S7 and S9-S14 of
-// docs/hardware.md, each asserting its pass criterion.
+// SafetyGuard and CommandLimiter: the reliability tests S1-S7 and S9-S14
+// (docs/hardware.md, "The reliability tests"), each asserting its criterion.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
