@@ -497,7 +497,9 @@ TEST_CASE("S14: every clamp, rate limit and hold is counted, once per injected v
   }
   const auto& c = guard.counters();
   CHECK(c.positionClamps == static_cast<std::uint64_t>(clamps));
-  CHECK(c.velocityLimits == static_cast<std::uint64_t>(fast));
+  // After a hold the guard resumes through the ramp: a violation there is a ramp limit.
+  CHECK(c.velocityLimits + c.rampLimits == static_cast<std::uint64_t>(fast));
+  CHECK(c.velocityLimits > c.rampLimits);
   CHECK(c.staleCommands == static_cast<std::uint64_t>(misses));
   CHECK(c.accelerationLimits == 0);
   CHECK(c.safeHoldLatches == 0);
@@ -507,7 +509,7 @@ TEST_CASE("S14: every clamp, rate limit and hold is counted, once per injected v
                      "clamps,velocity_limits,",
                      0) == 0);
   const std::string row = c.csvRow();
-  CHECK(row.find("," + std::to_string(clamps) + "," + std::to_string(fast) + ",") !=
+  CHECK(row.find("," + std::to_string(clamps) + "," + std::to_string(c.velocityLimits) + ",") !=
         std::string::npos);
   CHECK(std::count(header.begin(), header.end(), ',') == std::count(row.begin(), row.end(), ','));
 }

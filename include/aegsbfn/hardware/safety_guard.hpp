@@ -420,7 +420,7 @@ class SafetyGuard {
         mode_ = GuardMode::Ramping;
         break;
       case GuardMode::Holding:
-        mode_ = GuardMode::Running;
+        mode_ = GuardMode::Ramping;  // resume through the ramp
         break;
       default:
         break;
