@@ -30,6 +30,7 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -123,7 +124,9 @@ struct StampingSetup {
       "keeps the balance, the paper's second experiment (success: no fall in the 17.9 s trial).";
 
   StampingTask::Params task;
-  Noise::Params noise{.sigma = 1.0, .tau = 0.1, .dt = 0.01};
+  // sigma 0.3 (ours): with 1.0 seed 1 drifts to a policy that throws the waist
+  // left and falls within 0.5 s (docs/stamping.md).
+  Noise::Params noise{.sigma = 0.3, .tau = 0.1, .dt = 0.01};
   std::int64_t logEvery = 100;
   std::string policy = "learn";
   AgentConfig agent = [] {
@@ -243,6 +246,17 @@ struct StampingSetup {
         const std::uint64_t done = a.counters().trials;  // > 0 after --resume
         if (done > 0) {
           cutTrialsCsv(file, done);
+          // The kept rows' times and outcomes feed the summary's last-100 figures.
+          std::ifstream kept(file);
+          std::string line;
+          std::getline(kept, line);
+          while (std::getline(kept, line)) {
+            std::stringstream row(line);
+            std::string cell[4];
+            for (auto& c : cell) std::getline(row, c, ',');
+            times.push_back(std::stod(cell[3]));
+            if (cell[1] == "stamped") ++fullTrials;
+          }
           trialsCsv.emplace(file, std::ios::app);
         } else {
           trialsCsv.emplace(file, std::ios::trunc);

@@ -64,7 +64,7 @@
 #include "aegsbfn/simbody/humanoid_plant.hpp"
 #include "aegsbfn/simbody/trajectory_recorder.hpp"
 #include "aegsbfn/simbody/urdf_reader.hpp"
-#include "stamping/stamping_gait.hpp"
+#include "stamping_gait.hpp"  // same folder (also for benchmarks/bench_plant.cpp)
 
 namespace aegsbfn::examples {
 
@@ -357,8 +357,13 @@ class StampingTask {
     const auto q = legAngles(row, p_, stats_.ik);
     targets_ = startTargets_;
     for (int s = 0; s < 2; ++s)
-      for (int i = 0; i < 6; ++i)
-        targets_[legJoint_[std::size_t(s)][std::size_t(i)]] = q[std::size_t(s)][i];
+      for (int i = 0; i < 6; ++i) {
+        // The model's limits may be rounded inside the chain's (18 deg =
+        // 0.314159 rad in the URDF): a target beyond them is refused.
+        const Index j = legJoint_[std::size_t(s)][std::size_t(i)];
+        targets_[j] =
+            std::clamp(q[std::size_t(s)][i], plant_->lowerLimits()[j], plant_->upperLimits()[j]);
+      }
     HardwareStatus st = plant_->setTargets(targets_);
     if (st) st = plant_->advance();
     ++steps_;
