@@ -89,9 +89,12 @@ template <class... Parts>
   throw ElementError{concat(std::forward<Parts>(parts)...)};
 }
 
-/// Parses a whitespace-separated list of exactly `count` finite numbers.
+/// Parses a whitespace-separated list of exactly `count` finite numbers,
+/// the value of attribute `name` of <tag>. The label is joined only for a
+/// message, so reading a valid file builds none.
 inline std::vector<double> parseNumbers(std::string_view text, std::size_t count,
-                                        std::string_view what) {
+                                        std::string_view name, std::string_view tag) {
+  const auto what = [&] { return concat("attribute '", name, "' of <", tag, ">"); };
   std::vector<double> out;
   std::size_t at = 0;
   while (at < text.size()) {
@@ -105,13 +108,13 @@ inline std::vector<double> parseNumbers(std::string_view text, std::size_t count
     double value = 0.0;
     const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
     if (digits.empty() || ec != std::errc() || ptr != digits.data() + digits.size())
-      fail(what, ": '", token, "' is not a number");
-    if (!std::isfinite(value)) fail(what, ": '", token, "' is not a finite number");
+      fail(what(), ": '", token, "' is not a number");
+    if (!std::isfinite(value)) fail(what(), ": '", token, "' is not a finite number");
     out.push_back(value);
     at = end;
   }
   if (out.size() != count)
-    fail(what, ": expected ", count, count == 1 ? " number" : " numbers", ", got ", out.size(),
+    fail(what(), ": expected ", count, count == 1 ? " number" : " numbers", ", got ", out.size(),
          " in '", text, "'");
   return out;
 }
@@ -123,8 +126,7 @@ inline std::string attribute(SimTK::Xml::Element& elt, const char* name) {
 }
 
 inline double numberAttribute(SimTK::Xml::Element& elt, const char* name) {
-  return parseNumbers(attribute(elt, name), 1,
-                      concat("attribute '", name, "' of <", elt.getElementTag(), ">"))[0];
+  return parseNumbers(attribute(elt, name), 1, name, elt.getElementTag())[0];
 }
 
 inline double optionalNumberAttribute(SimTK::Xml::Element& elt, const char* name, double def) {
@@ -135,8 +137,7 @@ inline Eigen::Vector3d vectorAttribute(SimTK::Xml::Element& elt, const char* nam
                                        const Eigen::Vector3d& def) {
   if (!elt.hasAttribute(name)) return def;
   const std::vector<double> v =
-      parseNumbers(elt.getRequiredAttributeValue(name), 3,
-                   concat("attribute '", name, "' of <", elt.getElementTag(), ">"));
+      parseNumbers(elt.getRequiredAttributeValue(name), 3, name, elt.getElementTag());
   return {v[0], v[1], v[2]};
 }
 

@@ -114,15 +114,19 @@ class WellFormedScanner {
     return p_ != from;
   }
 
-  std::string_view readName(std::string_view what) {
-    if (atEnd() || !isNameStart(t_[p_])) fail(p_, "expected ", what, ", got ", describeHere());
+  // The labels of readName, expect and quotedValue come in parts, joined
+  // only for a message, so checking a valid file builds no string.
+  template <class... What>
+  std::string_view readName(const What&... what) {
+    if (atEnd() || !isNameStart(t_[p_])) fail(p_, "expected ", what..., ", got ", describeHere());
     const std::size_t from = p_;
     while (!atEnd() && isNameChar(t_[p_])) ++p_;
     return t_.substr(from, p_ - from);
   }
 
-  void expect(char c, std::string_view where) {
-    if (atEnd() || t_[p_] != c) fail(p_, "expected '", c, "' ", where, ", got ", describeHere());
+  template <class... Where>
+  void expect(char c, const Where&... where) {
+    if (atEnd() || t_[p_] != c) fail(p_, "expected '", c, "' ", where..., ", got ", describeHere());
     ++p_;
   }
 
@@ -202,15 +206,16 @@ class WellFormedScanner {
   }
 
   /// A quoted value at p_; what names it in messages.
-  std::string_view quotedValue(const std::string& what) {
+  template <class... What>
+  std::string_view quotedValue(const What&... what) {
     if (atEnd() || (t_[p_] != '"' && t_[p_] != '\''))
-      fail(p_, "expected the quoted value of ", what, ", got ", describeHere());
+      fail(p_, "expected the quoted value of ", what..., ", got ", describeHere());
     const std::size_t open = p_++;
     const char quote = t_[open];
     while (true) {
-      if (atEnd()) fail(open, "the value of ", what, " is not closed by ", quote);
+      if (atEnd()) fail(open, "the value of ", what..., " is not closed by ", quote);
       if (t_[p_] == quote) break;
-      if (t_[p_] == '<') fail(p_, "'<' inside the value of ", what);
+      if (t_[p_] == '<') fail(p_, "'<' inside the value of ", what...);
       if (t_[p_] == '&')
         reference();
       else
@@ -242,9 +247,9 @@ class WellFormedScanner {
       const std::size_t nameAt = p_;
       const std::string_view name = readName("version, encoding or standalone");
       skipSpace();
-      expect('=', concat("after '", name, "' in the XML declaration"));
+      expect('=', "after '", name, "' in the XML declaration");
       skipSpace();
-      const std::string_view value = quotedValue(concat("'", name, "' in the XML declaration"));
+      const std::string_view value = quotedValue("'", name, "' in the XML declaration");
       if (name == "version" && seen == 0) {
         bool ok = value.size() > 2 && value.starts_with("1.");
         for (std::size_t k = 2; k < value.size(); ++k)
@@ -372,14 +377,14 @@ class WellFormedScanner {
         fail(p_, "expected white space, '>' or '/>' in the start tag <", name, ", got ",
              describeHere());
       const std::size_t attributeAt = p_;
-      const std::string_view attribute = readName(concat("an attribute name in <", name, ">"));
+      const std::string_view attribute = readName("an attribute name in <", name, ">");
       for (std::string_view a : attributes)
         if (a == attribute) fail(attributeAt, "<", name, "> has attribute '", attribute, "' twice");
       attributes.push_back(attribute);
       skipSpace();
-      expect('=', concat("after attribute '", attribute, "' of <", name, ">"));
+      expect('=', "after attribute '", attribute, "' of <", name, ">");
       skipSpace();
-      (void)quotedValue(concat("attribute '", attribute, "' of <", name, ">"));
+      (void)quotedValue("attribute '", attribute, "' of <", name, ">");
     }
   }
 
