@@ -335,15 +335,14 @@ TEST_CASE(
   const std::string exe = AEGSBFN_PENDULUM_EXE;
   const fs::path dir = freshDir("locked");
   // The holder runs far longer than the test: it is killed at the end.
-  const pid_t holder =
-      startProgram(exe, "--trials 100000000 --eval 0 --checkpoint-every 1 --out " + dir.string());
+  const pid_t holder = startProgram(exe, "--trials 100000000 --eval 0 --out " + dir.string());
   REQUIRE(holder > 0);
-  REQUIRE(waitFor(dir / "checkpoints" / checkpointName(1)));
+  REQUIRE(waitFor(dir / "monitor.csv"));
   const auto before = std::chrono::steady_clock::now();
   const Result fresh = runProgram(exe, "--trials 3 --out " + dir.string());
+  // (the lock is taken before the checkpoint is read: any existing file will do)
   const Result resume =
-      runProgram(exe, "--resume " + (dir / "checkpoints" / checkpointName(1)).string() + " --out " +
-                          dir.string() + " --trials 100000000");
+      runProgram(exe, "--resume " + (dir / "config.yaml").string() + " --out " + dir.string());
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count();
   ::kill(holder, SIGKILL);
@@ -468,6 +467,23 @@ TEST_CASE("aegsbfn-swingup: a trial length beyond the step limit is refused in i
                                     "(task.trial_seconds <= 20000 s at this agent.dt)"));
   CHECK_FALSE(fs::exists(out));
   fs::remove(cfg);
+}
+#endif
+
+#if defined(AEGSBFN_MOUNTAINCAR_EXE) && defined(AEGSBFN_SWINGUP_EXE)
+TEST_CASE(
+    "aegsbfn-mountaincar, aegsbfn-swingup: resuming from every checkpoint gives the "
+    "straight run's outputs",
+    "[programs][run-folder]") {
+  const fs::path mc = freshDir("mc.yaml"), su = freshDir("su.yaml");
+  { std::ofstream(mc) << "task:\n  max_steps: 300\n"; }
+  { std::ofstream(su) << "task:\n  trial_seconds: 4\n"; }
+  checkResumeFromEveryCheckpoint(AEGSBFN_MOUNTAINCAR_EXE,
+                                 "--seed 6 --eval 1 --config " + mc.string(), 3, "mountaincar");
+  checkResumeFromEveryCheckpoint(AEGSBFN_SWINGUP_EXE, "--seed 6 --eval 1 --config " + su.string(),
+                                 3, "swingup");
+  fs::remove(mc);
+  fs::remove(su);
 }
 #endif
 

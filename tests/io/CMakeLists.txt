@@ -1,6 +1,7 @@
 aegsbfn_add_test(test_io
   SOURCES test_byte_codec.cpp test_network_checkpoint.cpp test_atomic_write.cpp
           test_monitor.cpp test_golden_checkpoint.cpp test_agent_checkpoint.cpp
+          test_monitor_torn.cpp
   LABELS unit io)
 
 # Writes the golden files of the current format (run by hand, once per format version).
