@@ -46,9 +46,12 @@
 #include "aegsbfn/core/error.hpp"
 #include "aegsbfn/core/random.hpp"
 #include "aegsbfn/core/types.hpp"
+#include "aegsbfn/growth/a_gsbfn.hpp"
+#include "aegsbfn/growth/ae_gsbfn.hpp"
 #include "aegsbfn/growth/growth_policy.hpp"
 #include "aegsbfn/learning/actor_critic_params.hpp"
 #include "aegsbfn/learning/gullapalli_actor.hpp"
+#include "aegsbfn/learning/low_pass_noise.hpp"
 #include "aegsbfn/learning/noise_policy.hpp"
 #include "aegsbfn/learning/step_result.hpp"
 #include "aegsbfn/learning/td_lambda_critic.hpp"
@@ -66,12 +69,15 @@ struct ActorCriticCounters {
 
 /// @tparam StateDim state dimension (fixed > 0, or Dynamic).
 /// @tparam ActionDim action dimension (fixed > 0, or Dynamic).
-/// @tparam ActorGrowth growth policy of the actor network (GrowthPolicyFor).
-/// @tparam CriticGrowth growth policy of the critic network (GrowthPolicyFor).
-/// @tparam Noise exploration noise policy (NoisePolicy).
+/// @tparam ActorGrowth growth policy of the actor network (GrowthPolicyFor);
+///         default the paper's AE-GSBFN.
+/// @tparam CriticGrowth growth policy of the critic network (GrowthPolicyFor);
+///         default the actor's.
+/// @tparam Noise exploration noise policy (NoisePolicy); default the paper's
+///         low-pass filtered Gaussian noise.
 /// @tparam Scalar float or double (network weights and arithmetic).
-template <int StateDim, int ActionDim, class ActorGrowth, class CriticGrowth, class Noise,
-          class Scalar = double>
+template <int StateDim, int ActionDim, class ActorGrowth = AeGsbfnGrowth,
+          class CriticGrowth = ActorGrowth, class Noise = LowPassNoise, class Scalar = double>
 class ActorCritic {
  public:
   using Actor = GullapalliActor<StateDim, ActionDim, ActorGrowth, Scalar>;
@@ -101,13 +107,26 @@ class ActorCritic {
   /// @param rng the agent's random stream (every draw of n(t) comes from it).
   ActorCritic(Params params, ActorNetwork actorNetwork, CriticNetwork criticNetwork,
               ActorGrowth actorGrowth, CriticGrowth criticGrowth, Noise noise, RandomStream rng)
-      : params_(validated(std::move(params), actorNetwork, criticNetwork, actorGrowth,
-                          criticGrowth, noise)),
+      : params_(validated(std::move(params), actorNetwork, criticNetwork, actorGrowth, criticGrowth,
+                          noise)),
         actor_(std::move(actorNetwork), std::move(actorGrowth), params_.actor()),
         critic_(std::move(criticNetwork), std::move(criticGrowth), params_.critic()),
         noise_(std::move(noise)),
         rng_(rng),
         noiseBuffer_(ActionVector::Zero(actor_.actionDim())) {}
+
+  /// The usual start: both networks empty (their growth policies allocate
+  /// the units), the policies given (default: each policy's defaults, the
+  /// paper's stand-up values), the agent's stream RandomStream(seed). For a
+  /// fixed ActionDim; otherwise give the networks to the constructor above.
+  /// @param actorShape, criticShape the shape matrices M of eq. 9.
+  ActorCritic(Params params, typename ActorNetwork::Shape actorShape,
+              typename CriticNetwork::Shape criticShape, std::uint64_t seed,
+              ActorGrowth actorGrowth = ActorGrowth(), CriticGrowth criticGrowth = CriticGrowth(),
+              Noise noise = Noise()) requires(ActionDim > 0)
+      : ActorCritic(std::move(params), ActorNetwork(std::move(actorShape)),
+                    CriticNetwork(std::move(criticShape)), std::move(actorGrowth),
+                    std::move(criticGrowth), std::move(noise), RandomStream(seed)) {}
 
   // ------------------------------------------------------------ the loop
   /// Starts a trial at s0: eligibility traces to 0, growth and noise
@@ -129,7 +148,8 @@ class ActorCritic {
   /// @param s the current state (normally the previous step's next state).
   template <class Derived>
   const ActionVector& act(const Eigen::MatrixBase<Derived>& s) {
-    if (!inTrial_) throw std::logic_error("ActorCritic::act: no trial in progress; call beginTrial(s0) first");
+    if (!inTrial_)
+      throw std::logic_error("ActorCritic::act: no trial in progress; call beginTrial(s0) first");
     if (!critic_.isCurrent(s)) critic_.evaluate(s);
     noise_.sample(rng_, double(critic_.value()), noiseBuffer_);
     acted_ = true;
@@ -284,5 +304,15 @@ class ActorCritic {
   bool inTrial_ = false;
   bool acted_ = false;
 };
+
+/// The paper's learner: AE-GSBFN growth (allocation and elimination) in
+/// both networks, low-pass Gaussian noise. One line for a third-party task:
+/// `aegsbfn::AeGsbfnAgent<8, 3> agent({}, actorShape, criticShape, seed);`
+template <int StateDim, int ActionDim, class Noise = LowPassNoise, class Scalar = double>
+using AeGsbfnAgent = ActorCritic<StateDim, ActionDim, AeGsbfnGrowth, AeGsbfnGrowth, Noise, Scalar>;
+
+/// The paper's comparison: A-GSBFN growth (allocation only, Morimoto & Doya).
+template <int StateDim, int ActionDim, class Noise = LowPassNoise, class Scalar = double>
+using AGsbfnAgent = ActorCritic<StateDim, ActionDim, AGsbfnGrowth, AGsbfnGrowth, Noise, Scalar>;
 
 }  // namespace aegsbfn
