@@ -21,6 +21,7 @@
 //     void afterTrial(Agent&, TaskType&, const TrialStats&,
 //         const std::optional<std::filesystem::path>& out);  // e.g. trajectories
 //     void addSummary(JsonObject&, const TaskType&);        // extra summary keys
+//     void addEvaluation(JsonObject&, Agent&);               // extra evaluation after learning
 //     std::vector<std::string> modelFiles() const;          // files of the run identity
 //     void addRunCounters(std::vector<std::pair<std::string, std::uint64_t>>&,
 //                         const TaskType&) const;           // summary counters so far,
@@ -30,7 +31,7 @@
 // and main() is `return runLearningProgram<Setup>(argc, argv);`.
 //
 // Flags: --seed, --trials, --growth ae|a|none, --config FILE.yaml, --out DIR,
-// --progress, --eval N, --checkpoint-every N, --resume FILE, --extend-trials,
+// --progress, --eval N, --eval-every N, --checkpoint-every N, --resume FILE, --extend-trials,
 // --help (which lists every config key with its current default). Flags
 // override the config file; their numbers are read by the config's parser
 // (number_parse.hpp). Everything (flags, the config file, the task's, the
@@ -46,6 +47,11 @@
 // summary.json (at the end; see runWith below for the fields),
 // checkpoints/checkpoint-<trial>.aegc (aegsbfn::io agent checkpoints: every
 // --checkpoint-every trials and after the last trial; the newest 5 are kept).
+// With --eval-every N: evaluations.csv (a greedy evaluation, evaluate.hpp,
+// every N trials; kEvaluationsHeader) and checkpoints/checkpoint-best.aegc,
+// the agent of the best evaluation so far (betterEvaluation), beside the
+// numbered ones and never pruned. Evaluating reads the actor only, so the
+// learning rows are the same with or without it.
 // --resume FILE --out DIR continues the run in DIR from the checkpoint FILE
 // (parameters from DIR/config.yaml unless --config is given): a checkpoint
 // of another run, parameters other than the run's, or a --trials below the
@@ -68,9 +74,12 @@
 #include <cstdint>
 #include <exception>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -91,6 +100,7 @@
 #include "aegsbfn/io/monitor_reader.hpp"
 #include "aegsbfn/io/monitor_writer.hpp"
 #include "aegsbfn/learning/actor_critic.hpp"
+#include "aegsbfn/learning/evaluate.hpp"
 #include "aegsbfn/learning/train.hpp"
 #include "common/number_parse.hpp"
 #include "common/parameter_table.hpp"
@@ -102,8 +112,11 @@
 
 namespace aegsbfn::examples {
 
-/// Stream id of the greedy-evaluation resets ("eval").
-inline constexpr std::uint64_t kEvalStream = 0x6576616C;
+// Greedy evaluation (aegsbfn/learning/evaluate.hpp): the stream id of its
+// resets, its statistics and the episode runner.
+using aegsbfn::EvalResult;
+using aegsbfn::evaluateGreedy;
+using aegsbfn::kEvalStream;
 
 /// Bad flags or config: exit status 2, nothing written.
 struct UsageError : std::runtime_error {
@@ -271,52 +284,32 @@ AgentFor<Setup, AG, CG> makeAgent(const Setup& setup, const AgentConfig& c, std:
   }
 }
 
-/// Greedy-evaluation statistics.
-struct EvalResult {
-  std::int64_t episodes = 0;
-  double meanReturn = std::nan("");
-  double stdReturn = std::nan("");
-  std::int64_t successes = 0;
-};
-
-/// Runs n greedy episodes (no noise, no learning) from the evaluation stream.
-template <class Agent, class T>
-EvalResult evaluateGreedy(Agent& agent, T& task, std::int64_t n, std::uint64_t seed) {
-  EvalResult r;
-  r.episodes = n;
-  if (n <= 0) return r;
-  const RandomStream root(seed, kEvalStream);
-  std::vector<double> returns;
-  for (std::int64_t k = 0; k < n; ++k) {
-    RandomStream rng = root.split(std::uint64_t(k));
-    typename T::State s = task.reset(rng);
-    double total = 0.0;
-    for (;;) {
-      const typename T::Action a(agent.greedyAction(s).template cast<typename T::Action::Scalar>());
-      const auto tr = task.step(a);
-      total += tr.reward;
-      if (tr.terminal || tr.truncated || !tr.next.allFinite()) break;
-      s = tr.next;
-    }
-    returns.push_back(total);
-    if constexpr (requires { bool(task.success()); }) r.successes += task.success() ? 1 : 0;
-  }
-  double mean = 0.0;
-  for (double v : returns) mean += v;
-  mean /= double(n);
-  double var = 0.0;
-  for (double v : returns) var += (v - mean) * (v - mean);
-  r.meanReturn = mean;
-  r.stdReturn = std::sqrt(var / double(n));
-  return r;
-}
-
 /// Checkpoint and resume settings (--checkpoint-every, --resume).
 struct CheckpointConfig {
   std::int64_t every = 0;            ///< trials between checkpoints (0: only the last)
   std::optional<std::string> resume; ///< checkpoint file to continue from
   bool extendTrials = false;         ///< --extend-trials: a resume may change run.trials
+  /// --eval-every: trials between greedy evaluations during learning (0: none),
+  /// each of max(1, run.eval) episodes, into evaluations.csv; the best one's
+  /// agent is kept as checkpoints/checkpoint-best.aegc.
+  std::int64_t evalEvery = 0;
 };
+
+/// Header of evaluations.csv (--eval-every; the columns of Stable-Baselines3's
+/// EvalCallback log: timesteps = learning steps so far, the mean and
+/// population standard deviation of the episode returns, the mean episode
+/// length in steps, the success rate; then the trial and episode count, and
+/// best = 1 on the rows that replaced checkpoint-best.aegc).
+inline constexpr const char* kEvaluationsHeader =
+    "timesteps,trial,mean_reward,std_reward,mean_ep_length,success_rate,episodes,best";
+
+/// The better of two evaluations: the higher success rate, then the higher
+/// mean return (Stable-Baselines3 keeps the best mean reward; a success rate
+/// first, because a task's success is what its controller is for).
+inline bool betterEvaluation(double rate, double meanReturn, double bestRate, double bestReturn) {
+  const double r = std::isnan(rate) ? 0.0 : rate;
+  return r > bestRate || (r == bestRate && meanReturn > bestReturn);
+}
 
 /// Fraction of successes among the last n entries (NaN when empty).
 inline double successRateOfLast(const std::vector<bool>& history, std::size_t n) {
@@ -548,6 +541,30 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
   }
   std::optional<io::CheckpointDirectory> checkpoints;
   if (outDir) checkpoints.emplace(out / "checkpoints");
+  // --eval-every: evaluations.csv (rewritten whole after each evaluation; on
+  // --resume cut back to the checkpoint's trial) and the best evaluation.
+  std::string evaluations = std::string(kEvaluationsHeader) + "\n";
+  double bestRate = -1.0, bestReturn = -std::numeric_limits<double>::infinity();
+  std::optional<std::uint64_t> bestTrial;
+  std::int64_t evaluationsRun = 0;
+  if (outDir && ckpt.evalEvery > 0 && ckpt.resume && std::filesystem::exists(out / "evaluations.csv")) {
+    std::ifstream lines(out / "evaluations.csv");
+    std::string line;
+    std::getline(lines, line);  // the header
+    while (std::getline(lines, line)) {
+      std::vector<std::string> f;
+      std::istringstream cells(line);
+      for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
+      if (f.size() != 8 || std::stoull(f[1]) > done) continue;
+      evaluations += line + "\n";
+      ++evaluationsRun;
+      if (f[7] == "1") {
+        bestRate = std::stod(f[5]);
+        bestReturn = std::stod(f[2]);
+        bestTrial = std::stoull(f[1]);
+      }
+    }
+  }
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -559,6 +576,25 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
       checkpoints->save(agent.counters().trials,
                         withRunIdentity(io::encodeAgentCheckpoint(agent, elapsed()), identity,
                                         runCounters()));
+  };
+  auto evaluateNow = [&](std::uint64_t trial) {
+    const EvalResult e =
+        evaluateGreedy(agent, task, std::max<std::int64_t>(1, run.evalEpisodes), run.seed);
+    const bool best = betterEvaluation(e.successRate(), e.meanReturn, bestRate, bestReturn);
+    if (best) {
+      bestRate = e.successRate();
+      bestReturn = e.meanReturn;
+      bestTrial = trial;
+      if (checkpoints)
+        checkpoints->saveBest(withRunIdentity(io::encodeAgentCheckpoint(agent, elapsed()),
+                                              identity, runCounters()));
+    }
+    ++evaluationsRun;
+    evaluations += std::to_string(agent.counters().steps) + "," + std::to_string(trial) +
+                   "," + io::formatNumber(e.meanReturn) + "," + io::formatNumber(e.stdReturn) +
+                   "," + io::formatNumber(e.meanLength) + "," + io::formatNumber(e.successRate()) +
+                   "," + std::to_string(e.episodes) + "," + (best ? "1" : "0") + "\n";
+    if (outDir) writeTextAtomically(out / "evaluations.csv", evaluations);
   };
   auto onTrial = [&](const TrialStats& s) {
     const bool ok = s.success.value_or(false);
@@ -586,6 +622,8 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
     if (ckpt.every > 0 && (s.trial + 1) % std::uint64_t(ckpt.every) == 0 &&
         std::int64_t(s.trial + 1) < run.trials)
       saveCheckpoint();
+    if (ckpt.evalEvery > 0 && (s.trial + 1) % std::uint64_t(ckpt.evalEvery) == 0)
+      evaluateNow(s.trial + 1);
     display.update(std::int64_t(s.trial), s.trialReturn, ok, s.actorUnits, s.criticUnits,
                    elapsed());
   };
@@ -612,6 +650,12 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
       .add("eval_mean_return", eval.meanReturn)
       .add("eval_std_return", eval.stdReturn)
       .add("eval_successes", static_cast<long long>(eval.successes))
+      .add("eval_success_rate", eval.successRate())
+      .add("eval_mean_length", eval.meanLength)
+      .add("evaluations", static_cast<long long>(evaluationsRun))
+      .add("best_eval_trial",
+           bestTrial ? std::optional<unsigned long long>(*bestTrial) : std::nullopt)
+      .add("best_eval_success_rate", bestTrial ? bestRate : std::nan(""))
       .add("actor_units", static_cast<long long>(agent.actorNetwork().units()))
       .add("critic_units", static_cast<long long>(agent.criticNetwork().units()))
       .add("actor_allocations",
@@ -625,6 +669,8 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
       .add("skipped_updates", static_cast<unsigned long long>(agent.counters().skippedUpdates))
       .add("wall_seconds", wall);
   if constexpr (requires { setup.addSummary(summary, task); }) setup.addSummary(summary, task);
+  if constexpr (requires { setup.addEvaluation(summary, agent); })
+    setup.addEvaluation(summary, agent);  // e.g. perturbed-start evaluation
   if (outDir) writeTextAtomically(out / "summary.json", summary.text());
   std::cout << summary.text();
   return 0;
@@ -646,7 +692,7 @@ int runLearningProgram(int argc, char** argv, Setup setup = {}) {
     CLI::App app(Setup::summary, Setup::program);
     // Numbers are taken as text and read by the config's parser (the same
     // range checks and messages as in a YAML file).
-    std::optional<std::string> seed, trials, evalEpisodes, every;
+    std::optional<std::string> seed, trials, evalEpisodes, every, evalEvery;
     std::optional<std::string> growth, configPath, outDir;
     bool progress = false;
     CheckpointConfig ckpt;
@@ -671,6 +717,10 @@ int runLearningProgram(int argc, char** argv, Setup setup = {}) {
     app.add_option("--checkpoint-every", every,
                    "save an agent checkpoint into OUT/checkpoints every N trials (0: only after "
                    "the last trial; the newest 5 are kept)");
+    app.add_option("--eval-every", evalEvery,
+                   "greedy evaluation every N trials during learning (max(1, run.eval) episodes "
+                   "each) into OUT/evaluations.csv; the best one's agent is kept as "
+                   "OUT/checkpoints/checkpoint-best.aegc (0: none)");
     app.add_option("--resume", ckpt.resume,
                    "continue the run in --out from this checkpoint of it; without --config the "
                    "parameters are read from OUT/config.yaml; any difference from the run's "
@@ -706,6 +756,12 @@ int runLearningProgram(int argc, char** argv, Setup setup = {}) {
       const auto n = parseWholeNumber<std::int64_t>(*every, 0, INT64_MAX, why);
       if (!n) throw UsageError("--checkpoint-every: " + why);
       ckpt.every = *n;
+    }
+    if (evalEvery) {
+      std::string why;
+      const auto n = parseWholeNumber<std::int64_t>(*evalEvery, 0, INT64_MAX, why);
+      if (!n) throw UsageError("--eval-every: " + why);
+      ckpt.evalEvery = *n;
     }
     if (growth) run.growth = *growth;
     if (run.growth != "ae" && run.growth != "a" && run.growth != "none")

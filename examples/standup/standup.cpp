@@ -33,20 +33,23 @@
 #include <numbers>
 #include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "aegsbfn/io/agent_checkpoint.hpp"
+#include "aegsbfn/io/monitor_reader.hpp"
+#include "aegsbfn/learning/success_settling.hpp"
+#include "aegsbfn/learning/value_scaled_low_pass_noise.hpp"
 #include "common/learning_program.hpp"
 #include "standup/standup_task.hpp"
-#include "standup/value_scaled_low_pass_noise.hpp"
 
 namespace {
 
+using aegsbfn::Index;
 using aegsbfn::examples::AgentConfig;
 using aegsbfn::examples::JsonObject;
 using aegsbfn::examples::ParameterTable;
 using aegsbfn::examples::RunConfig;
+using aegsbfn::examples::StandUpClass;
 using aegsbfn::examples::StandUpOutcome;
 using aegsbfn::examples::StandUpTask;
 
@@ -71,7 +74,8 @@ void cutTrialsCsv(const std::filesystem::path& file, std::uint64_t rows) {
   if (kept.empty()) kept.emplace_back(kTrialsHeader);
   if (kept.size() != rows + 1)
     throw std::runtime_error(file.string() + " holds " + std::to_string(kept.size() - 1) +
-                             " rows, fewer than the checkpoint's " + std::to_string(rows) + " trials");
+                             " rows, fewer than the checkpoint's " + std::to_string(rows) +
+                             " trials");
   std::ofstream out(file, std::ios::trunc);
   for (const std::string& l : kept) out << l << '\n';
   if (!out) throw std::runtime_error("cannot write " + file.string());
@@ -79,13 +83,14 @@ void cutTrialsCsv(const std::filesystem::path& file, std::uint64_t rows) {
 
 std::string trajectoryName(std::uint64_t trial) {
   char buf[64];
-  std::snprintf(buf, sizeof buf, "trajectory-trial-%05llu.csv", static_cast<unsigned long long>(trial));
+  std::snprintf(buf, sizeof buf, "trajectory-trial-%05llu.csv",
+                static_cast<unsigned long long>(trial));
   return buf;
 }
 
 struct StandUpSetup {
   using TaskType = StandUpTask;
-  using Noise = aegsbfn::examples::ValueScaledLowPassNoise;
+  using Noise = aegsbfn::ValueScaledLowPassNoise;
   static constexpr int StateDim = 8;
   static constexpr int ActionDim = 3;
   static constexpr const char* program = "aegsbfn-standup";
@@ -99,6 +104,19 @@ struct StandUpSetup {
   StandUpTask::Params task = aegsbfn::examples::standUpExperimentParams();
   Noise::Params noise{
       .sigma = 0.3, .tau = 0.1, .dt = 0.01, .v0 = -6.0, .v1 = -1.0, .minScale = 0.1};
+  /// Exploration that settles with the recent success rate (success_settling.hpp;
+  /// not the paper's); floor 1: off.
+  aegsbfn::SuccessSettling::Params settle{.window = 100, .floor = 1.0};
+  std::optional<aegsbfn::SuccessSettling> settling;
+  /// 0: the settling counts the learning trials' successes; N: it counts a
+  /// greedy episode's after every N trials (logged in settle-greedy.csv).
+  std::int64_t settleGreedyEvery = 0;
+  std::optional<std::ofstream> settleCsv;
+  /// Perturbed evaluation starts (--eval-perturbed; task.perturb_* keys).
+  aegsbfn::examples::StandUpPerturbation perturbation;
+  std::int64_t perturbedEpisodes = 20;
+  mutable Eigen::Vector3d targetLower = Eigen::Vector3d::Zero();  ///< of makeTask()'s task
+  mutable Eigen::Vector3d targetUpper = Eigen::Vector3d::Zero();
   std::int64_t trajectoryEvery = 500;
   AgentConfig agent = [] {
     AgentConfig c;  // gamma, alpha, beta, lambda, dt and the growth defaults are the paper's
@@ -117,6 +135,7 @@ struct StandUpSetup {
     return r;
   }();
   std::optional<std::string> replay;
+  std::vector<std::string> inspect;
   bool visualize = false;
   std::optional<std::uint64_t> firstSuccess;
   std::optional<std::ofstream> trialsCsv;
@@ -124,7 +143,8 @@ struct StandUpSetup {
   void declare(ParameterTable& t) {
     t.add("task.dt", &task.dt, "control period, s (must equal agent.dt)");
     t.add("task.trial_seconds", &task.trialSeconds, "trial length t_total, s");
-    t.add("task.u_max", &task.uMax, "largest servo-target change per step, rad (clip; = agent.u_max)");
+    t.add("task.u_max", &task.uMax,
+          "largest servo-target change per step, rad (clip; = agent.u_max)");
     t.add("task.start_angles", &task.startAngles,
           "seated start: hip pitch, knee, ankle pitch, rad (feet drawn back by default)");
     t.add("task.start_hip_x", &task.startHipX, "start x of the hip centre in the chair frame, m");
@@ -153,6 +173,18 @@ struct StandUpSetup {
                       "lowest servo targets (hip, knee, ankle), rad; empty: the joint limits");
     t.addOptionalList("task.target_upper", &task.targetUpper,
                       "highest servo targets (hip, knee, ankle), rad; empty: the joint limits");
+    t.add("task.perturb_joint_angle", &perturbation.jointAngle,
+          "perturbed evaluation starts: +- rad on each start angle (hip, knee, ankle)");
+    t.add("task.perturb_seat_height", &perturbation.seatHeight,
+          "perturbed evaluation starts: +- m on the seat height");
+    t.add("task.perturb_trunk_pitch", &perturbation.trunkPitch,
+          "perturbed evaluation starts: +- rad on the start trunk pitch");
+    t.add("task.perturb_push", &perturbation.pushForce,
+          "perturbed evaluation starts: +- N, horizontal push on the trunk");
+    t.add("task.perturb_push_start", &perturbation.pushStart,
+          "perturbed evaluation starts: the push begins this many s into the trial");
+    t.add("task.perturb_push_seconds", &perturbation.pushSeconds,
+          "perturbed evaluation starts: the push lasts this many s");
     t.add("task.trajectory_every", &trajectoryEvery,
           "write the trajectory CSV of every Nth trial (0: none; first success and last always)");
     t.add("noise.sigma", &noise.sigma, "low-pass noise: stationary sd, pre-squash units");
@@ -161,6 +193,14 @@ struct StandUpSetup {
           "value scaling (on when v1 > v0; off by default): full noise where V(s) <= v0");
     t.add("noise.v1", &noise.v1, "value scaling: noise times min_scale where V(s) >= v1");
     t.add("noise.min_scale", &noise.minScale, "value scaling: the smallest factor, in [0, 1]");
+    t.add("noise.settle_floor", &settle.floor,
+          "success settling: noise factor when every trial of the window succeeded, in [0, 1] "
+          "(1: off; not in the paper)");
+    t.add("noise.settle_window", &settle.window,
+          "success settling: outcomes (trials, or greedy episodes) the success rate is taken over");
+    t.add("noise.settle_greedy_every", &settleGreedyEvery,
+          "success settling: 0 counts the learning trials' successes; N counts a greedy "
+          "episode's after every N trials");
   }
 
   void addFlags(CLI::App& app) {
@@ -168,7 +208,19 @@ struct StandUpSetup {
                    "run one greedy trial of this agent checkpoint instead of learning; print the "
                    "outcome and write its trajectory CSV (into --out, else ./replay.csv)")
         ->check(CLI::ExistingFile);
-    app.add_flag("--visualize", visualize, "with --replay: show the trial in the Simbody visualizer");
+    app.add_flag("--visualize", visualize,
+                 "with --replay: show the trial in the Simbody visualizer");
+    app.add_option("--eval-perturbed", perturbedEpisodes,
+                   "greedy episodes from perturbed starts after learning (and with --replay), "
+                   "ranges task.perturb_*; their success rate goes into summary.json (0: none)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--inspect", inspect,
+                   "diagnose these agent checkpoints of one run (oldest first) instead of "
+                   "learning: one CSV row each on stdout (inspect.csv in --out): the greedy "
+                   "trial, value, action and units at the standing state, the units eliminated "
+                   "since the previous file and the units a standing dwell would eliminate "
+                   "(docs/standup.md, \"Diagnosing\")")
+        ->check(CLI::ExistingFile);
   }
 
   [[nodiscard]] StandUpTask makeTask() const {
@@ -181,20 +233,56 @@ struct StandUpSetup {
     if (trajectoryEvery < 0)
       throw std::invalid_argument("task.trajectory_every must be >= 0, got " +
                                   std::to_string(trajectoryEvery));
+    perturbation.validate();
     StandUpTask t(task);
     t.setRecording(true);
+    targetLower = t.targetLower();
+    targetUpper = t.targetUpper();
     return t;
   }
   [[nodiscard]] Noise makeNoise(double dt) const {
     Noise::Params p = noise;
     p.dt = dt;
+    (void)aegsbfn::SuccessSettling(settle);  // validated with the noise
     return Noise(p);
   }
 
   template <class Agent>
   std::optional<int> beforeTraining(Agent& a, StandUpTask& t,
                                     const std::optional<std::filesystem::path>& out) {
+    if (!inspect.empty()) return inspectCheckpoints(a, t, out);
     if (!replay) {
+      if (settleGreedyEvery < 0)
+        throw aegsbfn::examples::UsageError("noise.settle_greedy_every must be >= 0, got " +
+                                            std::to_string(settleGreedyEvery));
+      if (settle.floor < 1.0) settling.emplace(settle);
+      const std::uint64_t done = a.counters().trials;
+      if (settling && done > 0 && out) {  // --resume: the finished outcomes again, in order
+        if (settleGreedyEvery == 0) {
+          const aegsbfn::io::MonitorLog log = aegsbfn::io::readMonitor(
+              *out / "monitor.csv",
+              aegsbfn::io::MonitorTail::DropTorn);  // a torn last row: dropped
+          for (const aegsbfn::io::MonitorRow& r : log.rows)
+            if (r.trial <= done) settling->record(r.success);
+        } else {
+          std::ifstream in(*out / "settle-greedy.csv");
+          std::vector<std::string> kept;
+          for (std::string line; std::getline(in, line);) {
+            if (line.empty()) continue;
+            const std::uint64_t trial = std::stoull(line.substr(0, line.find(',')));
+            if (trial > done) break;
+            settling->record(line.back() == '1');
+            kept.push_back(line);
+          }
+          std::ofstream cut(*out / "settle-greedy.csv", std::ios::trunc);
+          for (const std::string& l : kept) cut << l << '\n';
+        }
+        a.noise().setTrialScale(settling->scale());
+      }
+      if (settling && settleGreedyEvery > 0 && out) {
+        std::filesystem::create_directories(*out);
+        settleCsv.emplace(*out / "settle-greedy.csv", std::ios::app);
+      }
       if (visualize) throw aegsbfn::examples::UsageError("--visualize needs --replay");
       if (out) {
         const std::filesystem::path file = *out / "trials.csv";
@@ -231,10 +319,14 @@ struct StandUpSetup {
       csv = *out / "replay.csv";
     }
     t.recording()->writeCsv(csv.string());
-    std::cout << "replay of " << *replay << " (" << a.counters().trials << " trials learned): "
-              << toString(t.outcome()) << " after " << double(t.steps()) * task.dt
-              << " s, return " << total << ", chest height " << t.observation().chestHeight
-              << " m; trajectory " << csv.string() << "\n";
+    std::cout << "replay of " << *replay << " (" << a.counters().trials
+              << " trials learned): " << toString(t.outcome()) << " after "
+              << double(t.steps()) * task.dt << " s, return " << total << ", chest height "
+              << t.observation().chestHeight << " m; trajectory " << csv.string() << "\n";
+    if (perturbedEpisodes > 0) {
+      const aegsbfn::EvalResult r = perturbedEvaluation(a);
+      std::cout << "perturbed starts: " << r.successes << " of " << r.episodes << " stood\n";
+    }
     return t.success() ? 0 : 3;
   }
 
@@ -244,14 +336,193 @@ struct StandUpSetup {
     const std::uint64_t trial = s.trial + 1;
     const bool first = s.success.value_or(false) && !firstSuccess;
     if (first) firstSuccess = trial;
-    if (!out) return;
-    if (trialsCsv) {
-      const auto w = a.actorNetwork().weightMatrix();
-      writeTrialRow(trial, t, w.size() > 0 ? double(w.cwiseAbs().maxCoeff()) : 0.0);
+    if (out) {
+      if (trialsCsv) {
+        const auto w = a.actorNetwork().weightMatrix();
+        writeTrialRow(trial, t, w.size() > 0 ? double(w.cwiseAbs().maxCoeff()) : 0.0);
+      }
+      const bool every = trajectoryEvery > 0 && trial % std::uint64_t(trajectoryEvery) == 0;
+      const bool last = std::int64_t(trial) == run.trials;
+      if (first || every || last || trial == 1)
+        t.recording()->writeCsv((*out / trajectoryName(trial)).string());
     }
-    const bool every = trajectoryEvery > 0 && trial % std::uint64_t(trajectoryEvery) == 0;
-    const bool last = std::int64_t(trial) == run.trials;
-    if (first || every || last || trial == 1) t.recording()->writeCsv((*out / trajectoryName(trial)).string());
+    if (!settling) return;
+    if (settleGreedyEvery == 0) {  // on the learning trials' outcomes
+      settling->record(s.success.value_or(false));
+    } else if (trial % std::uint64_t(settleGreedyEvery) == 0) {  // on a greedy episode's
+      const bool stood = aegsbfn::evaluateGreedy(a, t, 1, run.seed).successes == 1;
+      settling->record(stood);
+      if (settleCsv) *settleCsv << trial << ',' << (stood ? 1 : 0) << std::endl;
+    }
+    a.noise().setTrialScale(settling->scale());
+  }
+
+  /// One greedy trial (no noise, no learning) from the start; returns the
+  /// states s(0) .. s(T) it visited.
+  template <class Agent>
+  std::vector<StandUpTask::State> greedyStates(Agent& a, StandUpTask& t) {
+    aegsbfn::RandomStream rng(run.seed, aegsbfn::examples::kEvalStream);
+    std::vector<StandUpTask::State> states{t.reset(rng)};
+    for (;;) {
+      const auto tr = t.step(StandUpTask::Action(a.greedyAction(states.back())));
+      if (tr.terminal || tr.truncated) break;
+      states.push_back(tr.next);
+    }
+    return states;
+  }
+
+  /// --inspect: see addFlags. The standing state s* is the last state of
+  /// the greedy trial of the first checkpoint whose greedy trial stands (of
+  /// the last checkpoint when none does). "Near s*": a_i(s*) >= a_min, the
+  /// allocation test's own reach. "Dwell": the units whose activation trace
+  /// xi (eq. 13, eta and xi_max of agent.*) passes xi_max during the greedy
+  /// trial while older than T_erase, i.e. the units AE-GSBFN's eq. 12 would
+  /// eliminate in that trial.
+  template <class Agent>
+  int inspectCheckpoints(Agent& a, StandUpTask& t,
+                         const std::optional<std::filesystem::path>& out) {
+    struct Pass {
+      std::vector<StandUpTask::State> states;
+      StandUpClass outcome;
+      double longestStanding;
+    };
+    std::vector<Pass> passes;
+    for (const std::string& file : inspect) {
+      aegsbfn::io::loadAgentCheckpoint(file, a);
+      Pass p;
+      p.states = greedyStates(a, t);
+      p.outcome = t.trialClass();
+      p.longestStanding = double(t.trialStats().longestStanding) * task.dt;
+      passes.push_back(std::move(p));
+    }
+    std::size_t ref = passes.size() - 1;
+    for (std::size_t k = 0; k < passes.size(); ++k)
+      if (passes[k].outcome == StandUpClass::Stood) {
+        ref = k;
+        break;
+      }
+    const StandUpTask::State stand = passes[ref].states.back();
+    const StandUpTask::State start = passes[ref].states.front();  // deterministic
+    const double logAMin = std::log(agent.aMin);
+    const auto tEraseSteps = std::int64_t(std::floor(agent.tErase / task.dt * (1.0 + 1e-12)));
+    std::string csv =
+        "checkpoint,trials,greedy_outcome,greedy_seconds,greedy_longest_standing_s,actor_units,"
+        "critic_units,actor_near_stand,critic_near_stand,value_stand,noise_scale_stand,u_hip_stand,"
+        "u_knee_stand,u_ankle_stand,value_start,actor_weight_max,actor_eliminated,"
+        "actor_eliminated_near_stand,actor_eliminated_near_start,critic_eliminated,"
+        "critic_eliminated_near_stand,critic_eliminated_near_start,"
+        "actor_dwell_units,critic_dwell_units\n";
+    std::map<std::uint64_t, Eigen::VectorXd> prevActor, prevCritic;
+    for (std::size_t k = 0; k < passes.size(); ++k) {
+      aegsbfn::io::loadAgentCheckpoint(inspect[k], a);
+      auto near = [&](const auto& net, const Eigen::VectorXd& c, const StandUpTask::State& at) {
+        const Eigen::VectorXd z = net.shape().matrix() * (at - c);
+        return -0.5 * z.squaredNorm() >= logAMin;
+      };
+      auto census = [&](const auto& net, std::map<std::uint64_t, Eigen::VectorXd>& prev,
+                        int& nearNow, int& gone, int& goneNear, int& goneNearStart) {
+        std::map<std::uint64_t, Eigen::VectorXd> now;
+        nearNow = gone = goneNear = goneNearStart = 0;
+        for (Index i = 0; i < net.units(); ++i) {
+          now[net.unitId(i)] = net.centre(i);
+          nearNow += near(net, now[net.unitId(i)], stand) ? 1 : 0;
+        }
+        for (const auto& [id, c] : prev)
+          if (!now.count(id)) {
+            ++gone;
+            goneNear += near(net, c, stand) ? 1 : 0;
+            goneNearStart += near(net, c, start) ? 1 : 0;
+          }
+        prev = std::move(now);
+      };
+      auto dwell = [&](const auto& net) {
+        auto ws = net.makeWorkspace();
+        Eigen::VectorXd xi = Eigen::VectorXd::Zero(net.units());
+        std::vector<bool> hit(std::size_t(net.units()), false);
+        int count = 0;
+        for (std::size_t step = 0; step < passes[k].states.size(); ++step) {
+          net.evaluate(passes[k].states[step], ws);
+          xi = agent.eta * xi + ws.activations().template cast<double>();
+          for (Index i = 0; i < net.units(); ++i)
+            if (!hit[std::size_t(i)] && xi[i] > agent.xiMax &&
+                net.unitAgeSteps()[i] + std::int64_t(step) > tEraseSteps) {
+              hit[std::size_t(i)] = true;
+              ++count;
+            }
+        }
+        return count;
+      };
+      int actorNear = 0, actorGone = 0, actorGoneNear = 0, actorGoneStart = 0;
+      int criticNear = 0, criticGone = 0, criticGoneNear = 0, criticGoneStart = 0;
+      census(a.actorNetwork(), prevActor, actorNear, actorGone, actorGoneNear, actorGoneStart);
+      census(a.criticNetwork(), prevCritic, criticNear, criticGone, criticGoneNear,
+             criticGoneStart);
+      const double vStand = double(a.value(stand));
+      const auto u = a.greedyAction(stand);
+      const double vStart = double(a.value(passes[k].states.front()));
+      const auto w = a.actorNetwork().weightMatrix();
+      char buf[1024];
+      std::snprintf(buf, sizeof buf,
+                    "%s,%llu,%s,%.2f,%.2f,%lld,%lld,%d,%d,%.4g,%.3g,%.4g,%.4g,%.4g,%.4g,%.4g,%d,%d,"
+                    "%d,%d,%d,%d,%d,%d\n",
+                    std::filesystem::path(inspect[k]).filename().string().c_str(),
+                    static_cast<unsigned long long>(a.counters().trials),
+                    toString(passes[k].outcome), double(passes[k].states.size()) * task.dt,
+                    passes[k].longestStanding, static_cast<long long>(a.actorNetwork().units()),
+                    static_cast<long long>(a.criticNetwork().units()), actorNear, criticNear,
+                    vStand, a.noise().scale(vStand), u[0] / task.uMax, u[1] / task.uMax,
+                    u[2] / task.uMax, vStart, w.size() > 0 ? double(w.cwiseAbs().maxCoeff()) : 0.0,
+                    actorGone, actorGoneNear, actorGoneStart, criticGone, criticGoneNear,
+                    criticGoneStart, dwell(a.actorNetwork()), dwell(a.criticNetwork()));
+      csv += buf;
+    }
+    std::cout << "standing state s* (end of the greedy trial of " << inspect[ref] << "):";
+    for (Index d = 0; d < stand.size(); ++d) std::cout << ' ' << stand[d];
+    std::cout << "\n" << csv;
+    if (out) {
+      std::filesystem::create_directories(*out);
+      aegsbfn::examples::writeTextAtomically(*out / "inspect.csv", csv);
+    }
+    return 0;
+  }
+
+  /// Greedy episodes from perturbedEpisodes perturbed starts: start k is
+  /// drawn from RandomStream(seed, kPerturbedStream).split(k), the same for
+  /// every checkpoint of a seed; each start is a fresh task (its settled
+  /// seated state differs).
+  template <class Agent>
+  aegsbfn::EvalResult perturbedEvaluation(Agent& a) const {
+    constexpr std::uint64_t kPerturbedStream = 0x70657274;  // "pert"
+    aegsbfn::EvalResult r;
+    r.episodes = perturbedEpisodes;
+    const aegsbfn::RandomStream root(run.seed, kPerturbedStream);
+    double sum = 0.0, length = 0.0;
+    for (std::int64_t k = 0; k < perturbedEpisodes; ++k) {
+      aegsbfn::RandomStream rng = root.split(std::uint64_t(k));
+      StandUpTask t(
+          aegsbfn::examples::perturbedStart(task, perturbation, rng, targetLower, targetUpper));
+      const aegsbfn::EvalResult e = aegsbfn::evaluateGreedy(a, t, 1, run.seed);
+      r.returns.push_back(e.meanReturn);
+      r.lengths.push_back(e.lengths.front());
+      r.succeeded.push_back(e.successes == 1);
+      r.successes += e.successes;
+      sum += e.meanReturn;
+      length += e.meanLength;
+    }
+    if (perturbedEpisodes > 0) {
+      r.meanReturn = sum / double(perturbedEpisodes);
+      r.meanLength = length / double(perturbedEpisodes);
+    }
+    return r;
+  }
+
+  template <class Agent>
+  void addEvaluation(JsonObject& j, Agent& a) const {
+    const aegsbfn::EvalResult r = perturbedEvaluation(a);
+    j.add("perturbed_eval_episodes", static_cast<long long>(r.episodes))
+        .add("perturbed_eval_successes", static_cast<long long>(r.successes))
+        .add("perturbed_eval_success_rate", r.successRate())
+        .add("perturbed_eval_mean_return", r.meanReturn);
   }
 
   void writeTrialRow(std::uint64_t trial, const StandUpTask& t, double weightMax) {
@@ -259,13 +530,13 @@ struct StandUpSetup {
     const double dt = task.dt;
     auto seconds = [dt](std::int64_t steps) { return double(steps) * dt; };
     char buf[512];
-    std::snprintf(buf, sizeof buf, "%llu,%s,%lld,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4g,%.6g\n",
-                  static_cast<unsigned long long>(trial), toString(t.trialClass()),
-                  static_cast<long long>(t.steps()), d.maxChestHeight,
-                  d.seatLeftStep < 0 ? -1.0 : seconds(d.seatLeftStep), seconds(d.offSeatSteps),
-                  seconds(d.longestStanding), d.maxTrunkPitch, d.minTrunkPitch,
-                  t.observation().chestHeight, t.observation().trunkPitch, d.meanAbsAction,
-                  weightMax);
+    std::snprintf(
+        buf, sizeof buf, "%llu,%s,%lld,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4g,%.6g\n",
+        static_cast<unsigned long long>(trial), toString(t.trialClass()),
+        static_cast<long long>(t.steps()), d.maxChestHeight,
+        d.seatLeftStep < 0 ? -1.0 : seconds(d.seatLeftStep), seconds(d.offSeatSteps),
+        seconds(d.longestStanding), d.maxTrunkPitch, d.minTrunkPitch, t.observation().chestHeight,
+        t.observation().trunkPitch, d.meanAbsAction, weightMax);
     *trialsCsv << buf << std::flush;
     if (!*trialsCsv) throw std::runtime_error("cannot write trials.csv");
   }
@@ -291,7 +562,8 @@ struct StandUpSetup {
   void addSummary(JsonObject& j, const StandUpTask& t) const {
     j.add("action_clips", static_cast<unsigned long long>(clipsBefore + t.actionClips()))
         .add("target_clamps", static_cast<unsigned long long>(clampsBefore + t.targetClamps()))
-        .add("noise", noise.v1 > noise.v0 ? "low-pass Gaussian, value-scaled" : "low-pass Gaussian");
+        .add("noise", noise.v1 > noise.v0 ? "low-pass Gaussian, value-scaled" : "low-pass Gaussian")
+        .add("noise_trial_scale", settling ? settling->scale() : 1.0);
   }
 };
 

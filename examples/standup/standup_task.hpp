@@ -70,11 +70,16 @@ enum class StandUpOutcome {
 
 [[nodiscard]] constexpr const char* toString(StandUpOutcome o) noexcept {
   switch (o) {
-    case StandUpOutcome::Running: return "running";
-    case StandUpOutcome::Fell: return "fell";
-    case StandUpOutcome::Stood: return "stood";
-    case StandUpOutcome::TimedOut: return "timed out";
-    case StandUpOutcome::SimFailed: return "simulation failure";
+    case StandUpOutcome::Running:
+      return "running";
+    case StandUpOutcome::Fell:
+      return "fell";
+    case StandUpOutcome::Stood:
+      return "stood";
+    case StandUpOutcome::TimedOut:
+      return "timed out";
+    case StandUpOutcome::SimFailed:
+      return "simulation failure";
   }
   return "unknown";
 }
@@ -92,13 +97,20 @@ enum class StandUpClass {
 
 [[nodiscard]] constexpr const char* toString(StandUpClass c) noexcept {
   switch (c) {
-    case StandUpClass::Running: return "running";
-    case StandUpClass::Stood: return "stood";
-    case StandUpClass::Seated: return "seated";
-    case StandUpClass::Up: return "up";
-    case StandUpClass::FellBackward: return "fell_backward";
-    case StandUpClass::FellForward: return "fell_forward";
-    case StandUpClass::SimFailed: return "sim_failed";
+    case StandUpClass::Running:
+      return "running";
+    case StandUpClass::Stood:
+      return "stood";
+    case StandUpClass::Seated:
+      return "seated";
+    case StandUpClass::Up:
+      return "up";
+    case StandUpClass::FellBackward:
+      return "fell_backward";
+    case StandUpClass::FellForward:
+      return "fell_forward";
+    case StandUpClass::SimFailed:
+      return "sim_failed";
   }
   return "unknown";
 }
@@ -106,12 +118,12 @@ enum class StandUpClass {
 /// What the current (or just finished) trial did, over its observations
 /// from the start state on (the step of a simulation failure adds none).
 struct StandUpTrialStats {
-  double maxChestHeight = 0.0;      ///< m
-  std::int64_t seatLeftStep = -1;   ///< first step after which nothing touched the seat; -1: never
-  std::int64_t offSeatSteps = 0;    ///< steps after which nothing touched the seat
-  std::int64_t longestStanding = 0; ///< longest run of steps on the feet alone
-  double maxTrunkPitch = 0.0;       ///< rad, forward > 0
-  double minTrunkPitch = 0.0;       ///< rad
+  double maxChestHeight = 0.0;       ///< m
+  std::int64_t seatLeftStep = -1;    ///< first step after which nothing touched the seat; -1: never
+  std::int64_t offSeatSteps = 0;     ///< steps after which nothing touched the seat
+  std::int64_t longestStanding = 0;  ///< longest run of steps on the feet alone
+  double maxTrunkPitch = 0.0;        ///< rad, forward > 0
+  double minTrunkPitch = 0.0;        ///< rad
   /// Mean of |u_j| / uMax over the trial's steps and the 3 joints, after
   /// the clip (0: no motion, 1: every command at the bound).
   double meanAbsAction = 0.0;
@@ -121,35 +133,35 @@ struct StandUpTrialStats {
 struct StandUpParams {
   std::string robotUrdf = std::string(AEGSBFN_MODEL_DIR) + "/hoap1/hoap1.urdf";
   std::string chairUrdf = std::string(AEGSBFN_MODEL_DIR) + "/hoap1/chair.urdf";
-  double dt = 0.01;             ///< control period, s (the plant's control step)
-  double trialSeconds = 10.0;   ///< t_total, s
+  double dt = 0.01;                       ///< control period, s (the plant's control step)
+  double trialSeconds = 10.0;             ///< t_total, s
   double uMax = std::numbers::pi / 36.0;  ///< largest target change per step, rad
   /// Seated start: hip pitch, knee, ankle pitch (rad). The feet are drawn
   /// back (knee 110 deg, ankle -20 deg): with the shank vertical (knee 90
   /// deg, ankle 0) no motion within the torque limits rises from the seat.
   std::vector<double> startAngles{-std::numbers::pi / 2, 110.0 * std::numbers::pi / 180.0,
                                   -20.0 * std::numbers::pi / 180.0};
-  double startHipX = -0.087;      ///< hip centre x in the chair frame, m
+  double startHipX = -0.087;  ///< hip centre x in the chair frame, m
   /// Seat-top height, m; 0 keeps the chair file's (0.108 m).
   double seatHeight = 0.0;
-  double startTrunkPitch = 0.0;   ///< rad, forward > 0
+  double startTrunkPitch = 0.0;  ///< rad, forward > 0
   /// Start servo targets minus start_angles (hip, knee, ankle; rad), held
   /// while the plant settles and at the trial's start; zero: the targets are
   /// the start posture. A more flexed knee target presses the robot onto
   /// the seat.
   std::vector<double> startTargetOffset{0.0, 0.0, 0.0};
-  double lStand = 0.35;           ///< chest height standing, m
-  double lDown = 0.20;            ///< chest height fallen, m (also a fall criterion)
-  double heightWeight = 1.0;      ///< weight of the chest-height term
-  double fallReward = -20.0;      ///< reward of the fall step
+  double lStand = 0.35;       ///< chest height standing, m
+  double lDown = 0.20;        ///< chest height fallen, m (also a fall criterion)
+  double heightWeight = 1.0;  ///< weight of the chest-height term
+  double fallReward = -20.0;  ///< reward of the fall step
   /// Constant added to every step that does not fall (0: the reading as is;
   /// 1 makes every running step's reward >= 0 at y >= l_down, so ending the
   /// trial early never pays; a variant, docs/reproducing.md).
   double stepBonus = 0.0;
-  double maxForwardPitch = 1.4;   ///< rad; trunk pitch beyond it is a fall
-  double maxBackwardPitch = 0.8;  ///< rad; trunk pitch below minus it is a fall
-  double successTolerance = 0.02; ///< m, |y - lStand| at the end
-  double balanceSeconds = 2.0;    ///< s standing on the feet alone before the end
+  double maxForwardPitch = 1.4;    ///< rad; trunk pitch beyond it is a fall
+  double maxBackwardPitch = 0.8;   ///< rad; trunk pitch below minus it is a fall
+  double successTolerance = 0.02;  ///< m, |y - lStand| at the end
+  double balanceSeconds = 2.0;     ///< s standing on the feet alone before the end
   /// Servo gains of the lumped leg pairs (hip, knee, ankle pitch): kp in
   /// N m/rad, kd in N m s/rad. The defaults are the plant's
   /// (SagittalHumanoidOptions::defaultPlantOptions, docs/simulation.md).
@@ -162,6 +174,12 @@ struct StandUpParams {
   /// limits and hold the start angles.
   std::vector<double> targetLower;
   std::vector<double> targetUpper;
+  /// A horizontal push on the trunk (world x, N; forward > 0), applied
+  /// 0.10 m above the hip axis from pushStart for pushSeconds of each trial
+  /// (0: none, the default; perturbed evaluation starts use it).
+  double pushForce = 0.0;
+  double pushStart = 5.0;    ///< s from the trial's start
+  double pushSeconds = 0.2;  ///< s
 
   /// Throws std::invalid_argument listing every problem.
   void validate() const {
@@ -200,14 +218,19 @@ struct StandUpParams {
       if (!(k >= 0.0 && std::isfinite(k))) p.add("servo_kp must be finite and >= 0, got ", k);
     for (double k : servoKd)
       if (!(k > 0.0 && std::isfinite(k))) p.add("servo_kd must be finite and > 0, got ", k);
-    for (const auto& [name, range] : {std::pair{"target_lower", &targetLower},
-                                      std::pair{"target_upper", &targetUpper}}) {
+    for (const auto& [name, range] :
+         {std::pair{"target_lower", &targetLower}, std::pair{"target_upper", &targetUpper}}) {
       if (!range->empty() && range->size() != 3)
         p.add(name, " must be empty (the joint limits) or hold 3 angles (hip, knee, ankle), got ",
               range->size());
       for (double a : *range)
         if (!std::isfinite(a)) p.add(name, " must be finite, got ", a);
     }
+    if (!std::isfinite(pushForce)) p.add("push_force must be finite, got ", pushForce);
+    if (!(pushStart >= 0.0 && std::isfinite(pushStart)))
+      p.add("push_start must be finite and >= 0, got ", pushStart);
+    if (!(pushSeconds >= 0.0 && std::isfinite(pushSeconds)))
+      p.add("push_seconds must be finite and >= 0, got ", pushSeconds);
     if (!(balanceSeconds >= 0.0 && balanceSeconds <= trialSeconds))
       p.add("balance_seconds must be in [0, trial_seconds = ", trialSeconds, "], got ",
             balanceSeconds);
@@ -230,6 +253,65 @@ struct StandUpParams {
   t.servoKp = {100.0, 100.0, 100.0};
   t.servoKd = {1.0, 1.0, 1.0};
   t.targetUpper = {0.0, 2.094395, -0.04};
+  return t;
+}
+
+/// Ranges of the perturbed evaluation starts (ours, not the paper's: its
+/// start is one posture). Each quantity is drawn uniformly in [-range,
+/// +range] around the base task's value; docs/standup.md gives the ranges
+/// the program uses.
+struct StandUpPerturbation {
+  double jointAngle = 0.03;   ///< rad, on each start angle (hip, knee, ankle), drawn apart
+  double seatHeight = 0.003;  ///< m, on the seat height
+  double trunkPitch = 0.03;   ///< rad, on the start trunk pitch
+  double pushForce = 1.0;     ///< N, the horizontal push on the trunk (sign drawn too)
+  double pushStart = 5.0;     ///< s from the trial's start (the robot is up by then)
+  double pushSeconds = 0.2;   ///< s
+
+  void validate() const {
+    ProblemList p("StandUpPerturbation");
+    for (const auto& [name, v] :
+         {std::pair{"joint_angle", jointAngle}, std::pair{"seat_height", seatHeight},
+          std::pair{"trunk_pitch", trunkPitch}, std::pair{"push_force", pushForce}})
+      if (!(v >= 0.0 && std::isfinite(v))) p.add(name, " must be finite and >= 0, got ", v);
+    if (!(pushStart >= 0.0 && std::isfinite(pushStart)))
+      p.add("push_start must be finite and >= 0, got ", pushStart);
+    if (!(pushSeconds >= 0.0 && std::isfinite(pushSeconds)))
+      p.add("push_seconds must be finite and >= 0, got ", pushSeconds);
+    p.throwIfAny();
+  }
+};
+
+/// The task params of one perturbed start: base with the start angles, seat
+/// height, trunk pitch and push drawn from rng within p's ranges (six
+/// uniform draws in this order: hip, knee, ankle, seat, trunk, push). A
+/// start angle is then clamped so that it and its start target (angle +
+/// start_target_offset) stay within [lower, upper] (the task's target
+/// range, StandUpTask::targetLower/targetUpper): the leaned start's hip
+/// sits 0.007 rad inside its limit.
+/// @param base the unperturbed task (its seat_height 0 means the chair
+///        file's, which is read for the base height).
+[[nodiscard]] inline StandUpParams perturbedStart(const StandUpParams& base,
+                                                  const StandUpPerturbation& p, RandomStream& rng,
+                                                  const Eigen::Vector3d& lower,
+                                                  const Eigen::Vector3d& upper) {
+  p.validate();
+  StandUpParams t = base;
+  for (std::size_t j = 0; j < 3 && j < t.startAngles.size(); ++j) {
+    const Index i = Index(j);
+    const double off = j < t.startTargetOffset.size() ? t.startTargetOffset[j] : 0.0;
+    const double a = t.startAngles[j] + rng.uniform(-p.jointAngle, p.jointAngle);
+    t.startAngles[j] =
+        std::clamp(a, lower[i] - std::min(0.0, off),
+                   std::max(lower[i] - std::min(0.0, off), upper[i] - std::max(0.0, off)));
+  }
+  const double seat = base.seatHeight > 0.0 ? base.seatHeight
+                                            : ChairSeat::fromModel(readUrdf(base.chairUrdf)).height;
+  t.seatHeight = seat + rng.uniform(-p.seatHeight, p.seatHeight);
+  t.startTrunkPitch += rng.uniform(-p.trunkPitch, p.trunkPitch);
+  t.pushForce = rng.uniform(-p.pushForce, p.pushForce);
+  t.pushStart = p.pushStart;
+  t.pushSeconds = p.pushSeconds;
   return t;
 }
 
@@ -271,6 +353,9 @@ class StandUpTask {
     }
     maxSteps_ = static_cast<std::int64_t>(std::llround(params_.trialSeconds / params_.dt));
     balanceSteps_ = static_cast<std::int64_t>(std::llround(params_.balanceSeconds / params_.dt));
+    pushFirstStep_ = static_cast<std::int64_t>(std::llround(params_.pushStart / params_.dt));
+    pushEndStep_ =
+        pushFirstStep_ + std::max<std::int64_t>(1, std::llround(params_.pushSeconds / params_.dt));
     restart();
   }
 
@@ -290,6 +375,13 @@ class StandUpTask {
       const double t = targets_[j] + u[j];
       targets_[j] = std::clamp(t, lower_[j], upper_[j]);
       if (targets_[j] != t) ++targetClamps_;
+    }
+    if (params_.pushForce != 0.0) {
+      if (steps_ == pushFirstStep_)
+        plant_->setPush(0, Eigen::Vector3d(0.0, 0.0, 0.10),
+                        Eigen::Vector3d(params_.pushForce, 0.0, 0.0));
+      else if (steps_ == pushEndStep_)
+        plant_->clearPush();
     }
     const HardwareStatus st = plant_->step(targets_);
     ++steps_;
@@ -329,7 +421,8 @@ class StandUpTask {
 
   /// The reward of a step that does not fall, at chest height y (m).
   [[nodiscard]] double heightReward(double y) const noexcept {
-    return params_.stepBonus - params_.heightWeight * (params_.lStand - y) / (params_.lStand - params_.lDown);
+    return params_.stepBonus -
+           params_.heightWeight * (params_.lStand - y) / (params_.lStand - params_.lDown);
   }
   /// The fall test on one observation.
   [[nodiscard]] bool isFall(const SagittalObservation& o) const noexcept {
@@ -379,12 +472,16 @@ class StandUpTask {
   /// The outcome class of the trial (Running until it ends).
   [[nodiscard]] StandUpClass trialClass() const noexcept {
     switch (outcome_) {
-      case StandUpOutcome::Running: return StandUpClass::Running;
-      case StandUpOutcome::Stood: return StandUpClass::Stood;
-      case StandUpOutcome::TimedOut: return obs_.onSeat ? StandUpClass::Seated : StandUpClass::Up;
+      case StandUpOutcome::Running:
+        return StandUpClass::Running;
+      case StandUpOutcome::Stood:
+        return StandUpClass::Stood;
+      case StandUpOutcome::TimedOut:
+        return obs_.onSeat ? StandUpClass::Seated : StandUpClass::Up;
       case StandUpOutcome::Fell:
         return obs_.trunkPitch < 0.0 ? StandUpClass::FellBackward : StandUpClass::FellForward;
-      case StandUpOutcome::SimFailed: return StandUpClass::SimFailed;
+      case StandUpOutcome::SimFailed:
+        return StandUpClass::SimFailed;
     }
     return StandUpClass::Running;
   }
@@ -454,7 +551,8 @@ class StandUpTask {
   }
 
   [[nodiscard]] bool standsAtEnd() const noexcept {
-    return onFeetAlone(obs_) && std::abs(obs_.chestHeight - params_.lStand) <= params_.successTolerance &&
+    return onFeetAlone(obs_) &&
+           std::abs(obs_.chestHeight - params_.lStand) <= params_.successTolerance &&
            standingSteps_ >= balanceSteps_;
   }
 
@@ -467,6 +565,7 @@ class StandUpTask {
   SagittalObservation obs_;
   State state_ = State::Zero();
   std::int64_t maxSteps_ = 0, balanceSteps_ = 0, steps_ = 0, standingSteps_ = 0;
+  std::int64_t pushFirstStep_ = 0, pushEndStep_ = 0;
   StandUpOutcome outcome_ = StandUpOutcome::Running;
   std::string failure_;
   StandUpTrialStats stats_;

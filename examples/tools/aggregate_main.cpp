@@ -6,7 +6,10 @@
 // the median/min/max first successful trial (and its median over all
 // seeds), the successful trials per run, mean +- sd of the actor and critic
 // units at the last trial (and at --units-at), and the success rate over
-// the last 100 trials; per pair of methods of a task, the seed-by-seed
+// the last 100 trials, how many runs' final greedy controller succeeded in
+// every evaluation episode (summary.json eval_successes of eval_episodes)
+// and the perturbed-start success rate (perturbed_eval_*, mean +- sd and
+// runs at >= 90 %); per pair of methods of a task, the seed-by-seed
 // comparison of their units (docs/plotting.md). Writes OUT (JSON) and OUT
 // with extension .txt (the same as a table), and prints the table.
 #include <filesystem>

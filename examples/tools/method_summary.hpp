@@ -11,7 +11,9 @@
 // success, median/min/max of the first successful trial over the seeds that
 // had one, its median over all seeds (a seed without a success counts as
 // later than any trial), and mean +- sd (seed_band.hpp conventions) of the
-// rest over the seeds with at least one trial.
+// rest over the seeds with at least one trial. From summary.json: how many
+// runs' final greedy controller stood in every evaluation episode, and the
+// perturbed-start success rate (mean +- sd, and runs at >= 90 %).
 //
 // PairedComparison compares two methods of a task seed by seed (the seeds
 // both have, with at least one trial each): on how many seeds the first
@@ -62,6 +64,16 @@ struct MethodSummary {
   MeanSd criticUnitsAt;
   MeanSd successRateLast100;
   MeanSd evalMeanReturn;  ///< over runs whose summary.json has it
+  /// Runs whose final greedy evaluation (summary.json eval_episodes > 0)
+  /// succeeded in every episode, i.e. whose obtained controller stands up and
+  /// keeps its balance, out of finalGreedyRuns runs that report one.
+  std::size_t finalGreedyStands = 0;
+  std::size_t finalGreedyRuns = 0;
+  /// Success rate of the perturbed-start evaluation per run (summary.json
+  /// perturbed_eval_*), over the runs that report one; and how many of them
+  /// reach 90 %.
+  MeanSd perturbedSuccessRate;
+  std::size_t perturbedAtLeast90 = 0;
 };
 
 namespace detail {
@@ -104,11 +116,20 @@ namespace detail {
     s.method = groups[g].front()->method;
     s.label = methodLabel(s.method);
     s.unitsAtTrial = unitsAtTrial;
-    std::vector<double> first, firstAll, trials, wins, actor, critic, actorAt, criticAt, rate, eval;
+    std::vector<double> first, firstAll, trials, wins, actor, critic, actorAt, criticAt, rate, eval,
+        perturbed;
     for (const RunFolder* r : groups[g]) {
       ++s.runs;
       if (r->seed) s.seeds.push_back(*r->seed);
       if (r->evalMeanReturn) eval.push_back(*r->evalMeanReturn);
+      if (r->evalEpisodes && *r->evalEpisodes > 0 && r->evalSuccesses) {
+        ++s.finalGreedyRuns;
+        s.finalGreedyStands += *r->evalSuccesses == *r->evalEpisodes;
+      }
+      if (r->perturbedEpisodes && *r->perturbedEpisodes > 0 && r->perturbedSuccesses) {
+        perturbed.push_back(double(*r->perturbedSuccesses) / double(*r->perturbedEpisodes));
+        s.perturbedAtLeast90 += perturbed.back() >= 0.9;
+      }
       if (r->trial.empty()) {
         ++s.emptyRuns;
         continue;
@@ -148,6 +169,7 @@ namespace detail {
     s.criticUnitsAt = meanSd(criticAt);
     s.successRateLast100 = meanSd(rate);
     s.evalMeanReturn = meanSd(eval);
+    s.perturbedSuccessRate = meanSd(perturbed);
   }
   return out;
 }
@@ -264,7 +286,11 @@ namespace detail {
     o << "      \"actor_units_last\": " << jsonMeanSd(s.actorUnits) << ",\n";
     o << "      \"critic_units_last\": " << jsonMeanSd(s.criticUnits) << ",\n";
     o << "      \"success_rate_last_100\": " << jsonMeanSd(s.successRateLast100) << ",\n";
-    o << "      \"eval_mean_return\": " << jsonMeanSd(s.evalMeanReturn) << "\n";
+    o << "      \"eval_mean_return\": " << jsonMeanSd(s.evalMeanReturn) << ",\n";
+    o << "      \"final_greedy\": {\"stands\": " << s.finalGreedyStands
+      << ", \"runs\": " << s.finalGreedyRuns << "},\n";
+    o << "      \"perturbed_success_rate\": " << jsonMeanSd(s.perturbedSuccessRate)
+      << ", \"perturbed_at_least_90\": " << s.perturbedAtLeast90 << "\n";
     o << "    }";
   }
   o << "\n  ],\n  \"paired\": [";
@@ -316,7 +342,12 @@ namespace detail {
       << "every trial) "
       << (std::isinf(s.firstSuccessMedianAll) ? std::string("none")
                                               : fixed(s.firstSuccessMedianAll, 1))
-      << "; successful trials per run " << fixedMeanSd(s.successes, 2);
+      << "; successful trials per run " << fixedMeanSd(s.successes, 2)
+      << "; final greedy controller stands on " << s.finalGreedyStands << " of "
+      << s.finalGreedyRuns << " runs that evaluated it";
+    if (s.perturbedSuccessRate.n > 0)
+      o << "; perturbed starts stood " << fixedMeanSd(s.perturbedSuccessRate, 3) << " ("
+        << s.perturbedSuccessRate.n << " runs, " << s.perturbedAtLeast90 << " at >= 0.9)";
     if (s.unitsAtTrial)
       o << "; at trial " << *s.unitsAtTrial << " (" << s.actorUnitsAt.n << " runs) actor units "
         << fixedMeanSd(s.actorUnitsAt, 2) << ", critic units " << fixedMeanSd(s.criticUnitsAt, 2);

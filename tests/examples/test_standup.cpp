@@ -19,8 +19,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "aegsbfn/learning/value_scaled_low_pass_noise.hpp"
+#include "common/learning_program.hpp"
 #include "standup/standup_task.hpp"
-#include "standup/value_scaled_low_pass_noise.hpp"
 
 namespace fs = std::filesystem;
 using namespace aegsbfn;
@@ -29,8 +30,8 @@ using namespace aegsbfn::examples;
 namespace {
 
 fs::path freshDir(const std::string& name) {
-  const fs::path p =
-      fs::temp_directory_path() / ("aegsbfn-test-standup-" + name + "-" + std::to_string(::getpid()));
+  const fs::path p = fs::temp_directory_path() /
+                     ("aegsbfn-test-standup-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(p);
   return p;
 }
@@ -115,7 +116,8 @@ TEST_CASE("StandUpTask: the state is the plant's encoders and chest IMU", "[stan
   }
 }
 
-TEST_CASE("StandUpTask: actions are clipped to u_max and targets to the joint limits", "[standup]") {
+TEST_CASE("StandUpTask: actions are clipped to u_max and targets to the joint limits",
+          "[standup]") {
   StandUpTask& task = seatedTask();
   RandomStream rng(1);
   task.reset(rng);
@@ -167,7 +169,8 @@ TEST_CASE("StandUpTask: a scripted fast extension falls backwards (failure)", "[
   double absSum = 0.0;
   for (int k = 0; k < 1000; ++k) {
     const StandUpTask::Action u(-task.targets());  // clipped: straight at u_max
-    for (int j = 0; j < 3; ++j) absSum += std::min(std::abs(u[j]), std::numbers::pi / 36) / (std::numbers::pi / 36);
+    for (int j = 0; j < 3; ++j)
+      absSum += std::min(std::abs(u[j]), std::numbers::pi / 36) / (std::numbers::pi / 36);
     tr = task.step(u);
     if (tr.terminal || tr.truncated) break;
   }
@@ -194,7 +197,8 @@ TEST_CASE("StandUpTask: the scripted stand-up, as clipped actions, succeeds", "[
   double largest = 0.0, highest = seatedChest, leanest = task.observation().trunkPitch;
   std::int64_t firstOff = -1, offSteps = 0;
   while (!(tr.terminal || tr.truncated)) {
-    const StandUpTask::Action u(scriptedStandUp(0.01 * double(task.steps() + 1), seated) - task.targets());
+    const StandUpTask::Action u(scriptedStandUp(0.01 * double(task.steps() + 1), seated) -
+                                task.targets());
     largest = std::max(largest, u.cwiseAbs().maxCoeff());
     tr = task.step(u);
     highest = std::max(highest, task.observation().chestHeight);
@@ -223,7 +227,7 @@ TEST_CASE("StandUpTask: the scripted stand-up, as clipped actions, succeeds", "[
   CHECK(d.maxTrunkPitch == leanest);
   CHECK(d.maxTrunkPitch > 0.3);  // the script leans forward first
   CHECK(d.seatLeftStep == firstOff);
-  CHECK(d.seatLeftStep > 50);    // ... so it does not leave the seat at once
+  CHECK(d.seatLeftStep > 50);  // ... so it does not leave the seat at once
   CHECK(d.offSeatSteps == offSteps);
   CHECK(d.longestStanding == task.standingSteps());  // standing until the end
   CHECK(d.meanAbsAction > 0.0);
@@ -255,7 +259,8 @@ void extendFrom(StandUpTask& task, const Eigen::Vector3d& lean, double holdSecon
 // (task.start_angles [-2.0, 1.9198622, -0.44]: the scripted stand-up's
 // first second already done): it sits still, and the script's extension
 // from there stands up.
-TEST_CASE("StandUpTask: the leaned seated start sits still, and extending from it stands", "[standup]") {
+TEST_CASE("StandUpTask: the leaned seated start sits still, and extending from it stands",
+          "[standup]") {
   StandUpParams p;
   p.startAngles = {-2.0, 110.0 * std::numbers::pi / 180.0, -0.44};
   StandUpTask task(p);
@@ -366,8 +371,9 @@ TEST_CASE("StandUpTask: without a start target offset the stiff-servo robot hove
 
   StandUpParams bad = standUpExperimentParams();
   bad.startTargetOffset = {-0.05, 0.0, 0.0};  // the hip target would pass its limit, -2.007
-  CHECK_THROWS_WITH(StandUpTask(bad), Catch::Contains("start_angles[0] + start_target_offset[0] = ") &&
-                                          Catch::Contains("is outside the target range"));
+  CHECK_THROWS_WITH(StandUpTask(bad),
+                    Catch::Contains("start_angles[0] + start_target_offset[0] = ") &&
+                        Catch::Contains("is outside the target range"));
   bad.startTargetOffset = {0.0, 0.05};
   CHECK_THROWS_WITH(StandUpTask(bad), Catch::Contains("start_target_offset must hold 3 angles"));
 }
@@ -376,7 +382,8 @@ TEST_CASE("StandUpTask: without a start target offset the stiff-servo robot hove
 // at its limit, ankle dorsiflexed near its limit: the feet drawn far back)
 // is a dead end for the same extension: the centre of mass is too far
 // forward, and it falls forward off the seat.
-TEST_CASE("StandUpTask: extending from a deep crouch with the feet far back falls forward", "[standup]") {
+TEST_CASE("StandUpTask: extending from a deep crouch with the feet far back falls forward",
+          "[standup]") {
   StandUpTask& task = seatedTask();
   RandomStream rng(1);
   for (double extend : {1.0, 2.0, 3.0}) {
@@ -395,7 +402,8 @@ TEST_CASE("StandUpTask: extending from a deep crouch with the feet far back fall
   }
 }
 
-TEST_CASE("StandUpTask: the scripted stand-up followed by a deep bow falls forward (failure)", "[standup]") {
+TEST_CASE("StandUpTask: the scripted stand-up followed by a deep bow falls forward (failure)",
+          "[standup]") {
   StandUpTask& task = seatedTask();
   RandomStream rng(1);
   task.reset(rng);
@@ -435,9 +443,11 @@ TEST_CASE("StandUpTask: standing still for the whole trial succeeds", "[standup]
   RandomStream rng(1);
   standing.reset(rng);
   Transition<StandUpTask::State> tr;
-  for (int k = 0; k < 1001 && !(tr.terminal || tr.truncated); ++k) tr = standing.step(StandUpTask::Action::Zero());
-  INFO("chest " << standing.observation().chestHeight << " pitch " << standing.observation().trunkPitch
-                << " outcome " << toString(standing.outcome()));
+  for (int k = 0; k < 1001 && !(tr.terminal || tr.truncated); ++k)
+    tr = standing.step(StandUpTask::Action::Zero());
+  INFO("chest " << standing.observation().chestHeight << " pitch "
+                << standing.observation().trunkPitch << " outcome "
+                << toString(standing.outcome()));
   CHECK(tr.truncated);
   CHECK(standing.steps() == 1000);
   CHECK(standing.standingSteps() == 1000);
@@ -449,7 +459,8 @@ TEST_CASE("StandUpTask: standing still for the whole trial succeeds", "[standup]
   CHECK(standing.trialStats().longestStanding == 1000);
 }
 
-TEST_CASE("StandUpTask: a standing robot that sags back onto the seat does not succeed", "[standup]") {
+TEST_CASE("StandUpTask: a standing robot that sags back onto the seat does not succeed",
+          "[standup]") {
   // Straight targets are just past the balance edge (see above): it sits down backwards.
   StandUpParams p;
   p.startAngles = {0.0, 0.0, 0.0};
@@ -458,7 +469,8 @@ TEST_CASE("StandUpTask: a standing robot that sags back onto the seat does not s
   RandomStream rng(1);
   sagging.reset(rng);
   Transition<StandUpTask::State> tr;
-  for (int k = 0; k < 1001 && !(tr.terminal || tr.truncated); ++k) tr = sagging.step(StandUpTask::Action::Zero());
+  for (int k = 0; k < 1001 && !(tr.terminal || tr.truncated); ++k)
+    tr = sagging.step(StandUpTask::Action::Zero());
   INFO("after " << sagging.steps() << " steps: chest " << sagging.observation().chestHeight
                 << " pitch " << sagging.observation().trunkPitch);
   CHECK(tr.terminal);
@@ -489,7 +501,7 @@ TEST_CASE("StandUpTask: sitting still for the whole trial times out without succ
 
 TEST_CASE("ValueScaledLowPassNoise: off it is LowPassNoise, on it shrinks with the value",
           "[standup][noise]") {
-  using aegsbfn::examples::ValueScaledLowPassNoise;
+  using aegsbfn::ValueScaledLowPassNoise;
   LowPassNoise plain(LowPassNoise::Params{0.7, 0.1, 0.01});
   ValueScaledLowPassNoise off(ValueScaledLowPassNoise::Params{0.7, 0.1, 0.01});
   ValueScaledLowPassNoise::Params p{0.7, 0.1, 0.01};
@@ -668,7 +680,8 @@ TEST_CASE("aegsbfn-standup: the shipped presets load and run", "[standup][progra
     ++n;
     const fs::path out = freshDir("preset-" + entry.path().stem().string());
     INFO(entry.path().string());
-    CHECK(run("--trials 2 --eval 0 --config " + entry.path().string() + " --out " + out.string()) == 0);
+    CHECK(run("--trials 2 --eval 0 --config " + entry.path().string() + " --out " + out.string()) ==
+          0);
     // the run's resolved config holds every key the preset sets, with its value
     const YAML::Node preset = YAML::LoadFile(entry.path().string());
     const YAML::Node resolved = YAML::LoadFile((out / "config.yaml").string());
@@ -728,8 +741,9 @@ TEST_CASE("aegsbfn-standup: a short run writes every output, --resume continues 
   // b runs 3 trials, then goes back to the checkpoint at 2: both logs are cut back
   REQUIRE(run("--trials 3 --seed 7 --eval 1 --checkpoint-every 2 --out " + b.string()) == 0);
   REQUIRE(lines(b / "trials.csv").size() == 4);
-  REQUIRE(run("--trials 4 --extend-trials --eval 1 --config " + (b / "config.yaml").string() + " --resume " +
-              (b / "checkpoints/checkpoint-0000000002.aegc").string() + " --out " + b.string()) == 0);
+  REQUIRE(run("--trials 4 --extend-trials --eval 1 --config " + (b / "config.yaml").string() +
+              " --resume " + (b / "checkpoints/checkpoint-0000000002.aegc").string() + " --out " +
+              b.string()) == 0);
   CHECK(rowsWithoutTime(b / "monitor.csv") == rowsWithoutTime(a / "monitor.csv"));
   CHECK(lines(b / "trials.csv") == trials);  // cut back to the checkpoint, then continued
   const YAML::Node sb = YAML::LoadFile((b / "summary.json").string());
@@ -741,12 +755,16 @@ TEST_CASE("aegsbfn-standup: a short run writes every output, --resume continues 
   fs::create_directories(cfg);
   std::ofstream(cfg / "scaled.yaml") << "noise:\n  v0: -6\n  v1: 0\n  min_scale: 0.1\n";
   const std::string scaled = " --config " + (cfg / "scaled.yaml").string();
-  REQUIRE(run("--trials 4 --seed 7 --eval 0 --checkpoint-every 2" + scaled + " --out " + c.string()) == 0);
-  REQUIRE(run("--trials 2 --seed 7 --eval 0 --checkpoint-every 2" + scaled + " --out " + d.string()) == 0);
-  REQUIRE(run("--trials 4 --extend-trials --eval 0 --config " + (d / "config.yaml").string() + " --resume " +
-              (d / "checkpoints/checkpoint-0000000002.aegc").string() + " --out " + d.string()) == 0);
+  REQUIRE(run("--trials 4 --seed 7 --eval 0 --checkpoint-every 2" + scaled + " --out " +
+              c.string()) == 0);
+  REQUIRE(run("--trials 2 --seed 7 --eval 0 --checkpoint-every 2" + scaled + " --out " +
+              d.string()) == 0);
+  REQUIRE(run("--trials 4 --extend-trials --eval 0 --config " + (d / "config.yaml").string() +
+              " --resume " + (d / "checkpoints/checkpoint-0000000002.aegc").string() + " --out " +
+              d.string()) == 0);
   CHECK(rowsWithoutTime(d / "monitor.csv") == rowsWithoutTime(c / "monitor.csv"));
-  CHECK(rowsWithoutTime(c / "monitor.csv") != rowsWithoutTime(a / "monitor.csv"));  // the scaling acts
+  CHECK(rowsWithoutTime(c / "monitor.csv") !=
+        rowsWithoutTime(a / "monitor.csv"));  // the scaling acts
   // a checkpoint of the unscaled run does not load into a scaled agent
   CHECK(run("--trials 4 --eval 0" + scaled + " --resume " +
             (a / "checkpoints/checkpoint-0000000002.aegc").string() + " --out " + d.string()) != 0);
@@ -775,8 +793,9 @@ TEST_CASE("aegsbfn-standup-runs: one folder per (seed, method), seed-major, a re
   std::vector<std::string> started;
   for (const std::string& l : lines(log))
     if (l.rfind("start ", 0) == 0) started.push_back(l.substr(6, l.find(" (log") - 6));
-  const std::vector<std::string> expected{(out / "ae/seed-000").string(), (out / "a/seed-000").string(),
-                                          (out / "ae/seed-001").string(), (out / "a/seed-001").string()};
+  const std::vector<std::string> expected{
+      (out / "ae/seed-000").string(), (out / "a/seed-000").string(), (out / "ae/seed-001").string(),
+      (out / "a/seed-001").string()};
   CHECK(started == expected);
   for (const char* method : {"ae", "a"})
     for (int seed : {0, 1}) {
@@ -844,4 +863,113 @@ TEST_CASE("aegsbfn-standup: with its defaults AE-GSBFN learns to rise within 100
   CHECK(gain > 0.01);
   fs::remove_all(out);
   fs::remove(log);
+}
+
+TEST_CASE("perturbedStart: every quantity drawn within its range, zero ranges keep the start",
+          "[standup]") {
+  const StandUpParams base = standUpExperimentParams();
+  const Eigen::Vector3d lo(-2.1, 0.0, -1.0), hi(0.0, 2.094395, -0.04);
+  StandUpPerturbation p;
+  p.jointAngle = 0.03;
+  p.seatHeight = 0.003;
+  p.trunkPitch = 0.02;
+  p.pushForce = 1.5;
+  RandomStream rng(11);
+  bool pushedBoth = false, pushedForward = false;
+  for (int k = 0; k < 50; ++k) {
+    const StandUpParams t = perturbedStart(base, p, rng, lo, hi);
+    for (std::size_t j = 0; j < 3; ++j) {
+      CHECK(std::abs(t.startAngles[j] - base.startAngles[j]) <= 0.03);
+      CHECK(t.startAngles[j] != base.startAngles[j]);
+    }
+    CHECK(std::abs(t.seatHeight - 0.108) <= 0.003);  // the chair file's seat, perturbed
+    CHECK(std::abs(t.startTrunkPitch - base.startTrunkPitch) <= 0.02);
+    CHECK(std::abs(t.pushForce) <= 1.5);
+    pushedForward = pushedForward || t.pushForce > 0.0;
+    pushedBoth = pushedBoth || (pushedForward && t.pushForce < 0.0);
+    CHECK(t.pushStart == p.pushStart);
+    CHECK(t.pushSeconds == p.pushSeconds);
+  }
+  CHECK(pushedBoth);
+  // a start on the edge of the range is clamped into it (with its target offset)
+  const Eigen::Vector3d tight(-2.005, 0.0, -1.0);
+  for (int k = 0; k < 20; ++k) {
+    const StandUpParams t = perturbedStart(base, p, rng, tight, hi);
+    CHECK(t.startAngles[0] >= -2.005);
+    CHECK(t.startAngles[1] + base.startTargetOffset[1] <= hi[1]);
+  }
+
+  StandUpPerturbation none;
+  none.jointAngle = none.seatHeight = none.trunkPitch = none.pushForce = 0.0;
+  const StandUpParams same = perturbedStart(base, none, rng, lo, hi);
+  CHECK(same.startAngles == base.startAngles);
+  CHECK(same.seatHeight == 0.108);
+  CHECK(same.startTrunkPitch == base.startTrunkPitch);
+  CHECK(same.pushForce == 0.0);
+
+  StandUpPerturbation bad;
+  bad.jointAngle = -0.1;
+  bad.pushSeconds = std::nan("");
+  CHECK_THROWS_WITH(perturbedStart(base, bad, rng, lo, hi),
+                    Catch::Contains("joint_angle must be finite and >= 0, got -0.1") &&
+                        Catch::Contains("push_seconds must be finite and >= 0, got nan"));
+}
+
+TEST_CASE("StandUpTask: a push on the trunk while standing changes the trial, none leaves it",
+          "[standup]") {
+  // Standing still (the straight-stance test's targets); a 20 N forward push for
+  // 0.2 s from t = 0.5 s must move the trunk, a zero push must not.
+  StandUpParams still;
+  still.startAngles = {0.0, 0.0, -0.04};
+  still.startHipX = 0.05;
+  still.trialSeconds = 1.5;
+  StandUpParams pushed = still;
+  pushed.pushForce = 20.0;
+  pushed.pushStart = 0.5;
+  pushed.pushSeconds = 0.2;
+  StandUpTask a(still), b(pushed);
+  RandomStream rng(1);
+  a.reset(rng);
+  b.reset(rng);
+  double largest = 0.0;
+  for (int k = 0; k < 100; ++k) {
+    const auto ta = a.step(StandUpTask::Action::Zero());
+    const auto tb = b.step(StandUpTask::Action::Zero());
+    if (k < 50) REQUIRE(ta.next == tb.next);  // identical until the push starts
+    largest = std::max(largest, std::abs(ta.next[6] - tb.next[6]));
+    if (ta.terminal || tb.terminal) break;
+  }
+  CHECK(largest > 0.01);  // rad of trunk pitch
+}
+
+TEST_CASE(
+    "aegsbfn-standup: --eval-every writes evaluations.csv and a best checkpoint, "
+    "and the learning rows stay the same",
+    "[standup][program]") {
+  const fs::path e = freshDir("eval-every"), f = freshDir("eval-none");
+  REQUIRE(run("--trials 4 --seed 7 --eval 1 --eval-every 2 --eval-perturbed 2 --out " +
+              e.string()) == 0);
+  REQUIRE(run("--trials 4 --seed 7 --eval 1 --eval-perturbed 0 --out " + f.string()) == 0);
+  CHECK(rowsWithoutTime(e / "monitor.csv") == rowsWithoutTime(f / "monitor.csv"));
+  CHECK(lines(e / "trials.csv") == lines(f / "trials.csv"));
+  const std::vector<std::string> ev = lines(e / "evaluations.csv");
+  REQUIRE(ev.size() == 3);
+  CHECK(ev[0] == kEvaluationsHeader);
+  CHECK(ev[1].find(",2,") != std::string::npos);
+  CHECK(ev[2].find(",4,") != std::string::npos);
+  CHECK(ev[1].substr(ev[1].size() - 2) == ",1");  // the first evaluation is the best so far
+  CHECK(fs::exists(e / "checkpoints/checkpoint-best.aegc"));
+  CHECK_FALSE(fs::exists(f / "evaluations.csv"));
+  const YAML::Node se = YAML::LoadFile((e / "summary.json").string());
+  const YAML::Node sf = YAML::LoadFile((f / "summary.json").string());
+  CHECK(se["evaluations"].as<int>() == 2);
+  CHECK(se["best_eval_trial"].as<int>() >= 2);
+  CHECK(se["eval_success_rate"].as<double>() == sf["eval_success_rate"].as<double>());
+  CHECK(se["perturbed_eval_episodes"].as<int>() == 2);
+  CHECK(se["perturbed_eval_successes"].as<int>() >= 0);
+  CHECK(sf["perturbed_eval_episodes"].as<int>() == 0);
+  CHECK(sf["evaluations"].as<int>() == 0);
+  CHECK(sf["best_eval_trial"].IsNull());
+  fs::remove_all(e);
+  fs::remove_all(f);
 }

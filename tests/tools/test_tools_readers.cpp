@@ -296,3 +296,55 @@ TEST_CASE("Malformed run files fail naming the file and line", "[tools][runs]") 
                     Contains(empty.path().string()) && Contains("no run folder"));
   CHECK_THROWS_WITH(findRunFolders(empty.path() / "missing"), Contains("not a folder"));
 }
+
+TEST_CASE("Aggregate: final greedy controllers that stand and the perturbed-start success rate",
+          "[tools][aggregate]") {
+  // Four AE runs of 3 trials; summary.json gives the final greedy evaluation
+  // (eval_successes of eval_episodes) and the perturbed starts:
+  //   seed 0: 1 of 1 stands, perturbed 19 of 20 (0.95)
+  //   seed 1: 0 of 1,        perturbed 4 of 20 (0.20)
+  //   seed 2: 2 of 2,        perturbed 18 of 20 (0.90)
+  //   seed 3: no evaluation (eval_episodes 0), no perturbed keys
+  // so 2 of the 3 evaluated runs stand, the perturbed rate is
+  // 0.95, 0.20, 0.90: mean 0.6833, sd 0.4193 (n - 1), and 2 runs reach 0.9.
+  ScratchDir dir("aggregate-greedy");
+  const struct {
+    int seed, episodes, successes, perturbedSuccesses;
+  } runs[] = {{0, 1, 1, 19}, {1, 1, 0, 4}, {2, 2, 2, 18}, {3, 0, 0, -1}};
+  for (const auto& r : runs) {
+    const auto folder = dir.path() / "standup" / "ae" / ("seed-00" + std::to_string(r.seed));
+    writeFile(folder / "monitor.csv",
+              "#{\"t_start\": 1.0, \"env_id\": \"standup\"}\n"
+              "r,l,t,trial,success,actor_units,critic_units,allocations,eliminations\n"
+              "-1,10,0.1,1,0,3,4,1,0\n-1,10,0.2,2,1,3,4,0,0\n-1,10,0.3,3,1,3,4,0,0\n");
+    std::string summary =
+        "{\"task\": \"standup\", \"growth\": \"ae\", \"seed\": " + std::to_string(r.seed) +
+        ", \"eval_episodes\": " + std::to_string(r.episodes) +
+        ", \"eval_successes\": " + std::to_string(r.successes);
+    if (r.perturbedSuccesses >= 0)
+      summary += ", \"perturbed_eval_episodes\": 20, \"perturbed_eval_successes\": " +
+                 std::to_string(r.perturbedSuccesses);
+    writeFile(folder / "summary.json", summary + "}\n");
+  }
+  const auto summary = summarizeMethods(findRunFolders(dir.path()));
+  REQUIRE(summary.size() == 1);
+  const MethodSummary& s = summary[0];
+  CHECK(s.runs == 4);
+  CHECK(s.finalGreedyRuns == 3);
+  CHECK(s.finalGreedyStands == 2);
+  CHECK(s.perturbedSuccessRate.n == 3);
+  CHECK(s.perturbedSuccessRate.mean == Approx((0.95 + 0.20 + 0.90) / 3.0));
+  CHECK(s.perturbedSuccessRate.sd == Approx(0.41932485418030));
+  CHECK(s.perturbedAtLeast90 == 2);
+  CHECK(s.successRateLast100.mean == Approx(2.0 / 3.0));  // the learning trials: 2 of 3
+
+  const JsonValue j = JsonValue::parse(summaryJson(summary), "aggregate.json");
+  const JsonValue& m = j.find("methods")->array()[0];
+  CHECK(m.find("final_greedy")->find("stands")->number() == 2);
+  CHECK(m.find("final_greedy")->find("runs")->number() == 3);
+  CHECK(m.find("perturbed_success_rate")->find("mean")->number() == Approx(0.683333333));
+  CHECK(m.find("perturbed_at_least_90")->number() == 2);
+  CHECK_THAT(summaryTable(summary),
+             Contains("final greedy controller stands on 2 of 3 runs that evaluated it") &&
+                 Contains("perturbed starts stood 0.683 +- 0.419 (3 runs, 2 at >= 0.9)"));
+}

@@ -22,6 +22,7 @@
 #include "aegsbfn/io/checkpoint_file.hpp"
 #include "aegsbfn/learning/low_pass_noise.hpp"
 #include "aegsbfn/learning/no_noise.hpp"
+#include "aegsbfn/learning/value_scaled_low_pass_noise.hpp"
 #include "aegsbfn/learning/value_scaled_noise.hpp"
 #include "aegsbfn/learning/white_gaussian_noise.hpp"
 
@@ -96,6 +97,32 @@ struct NoiseCodec<LowPassNoise> {
     s.filter.resize(n);
     for (std::uint32_t j = 0; j < n; ++j) s.filter(j) = r.finite<double>(concat(prefix, ".filter"));
     return s;
+  }
+};
+
+/// ValueScaledLowPassNoise's record: LowPassNoise's (id, parameters, filter
+/// state), plus the value scaling's parameters when it is on (the trial
+/// scale is not recorded: its schedule sets it again).
+template <>
+struct NoiseCodec<ValueScaledLowPassNoise> {
+  using Noise = ValueScaledLowPassNoise;
+  using Base = NoiseCodec<LowPassNoise>;
+  static constexpr const char* id = Base::id;
+  using State = Base::State;
+  static void parameters(const Noise& n, std::vector<NamedValue>& out) {
+    Base::parameters(n.lowPass(), out);
+    if (n.scaled()) {
+      out.push_back({"noise.v0", n.params().v0});
+      out.push_back({"noise.v1", n.params().v1});
+      out.push_back({"noise.min_scale", n.params().minScale});
+    }
+  }
+  static std::optional<std::string> firstNonFinite(const Noise& n) {
+    return Base::firstNonFinite(n.lowPass());
+  }
+  static void write(ByteWriter& w, const Noise& n) { Base::write(w, n.lowPass()); }
+  static State read(ByteReader& r, std::string_view prefix, Index actionDim) {
+    return Base::read(r, prefix, actionDim);
   }
 };
 

@@ -12,7 +12,9 @@
 //
 // Reset randomness: trial k (k = the agent's counters().trials before the
 // trial, counted across calls and restored with a checkpoint) resets the
-// task with RandomStream(options.seed, kTaskResetStream).split(k). A trial's
+// task with RandomStream(options.seed, options.resetStream).split(k), the
+// stream id being kTaskResetStream unless set (greedy evaluation,
+// evaluate.hpp, uses its own). A trial's
 // start therefore depends only on (seed, k), and training N trials, saving,
 // loading and training N more starts the same trials as 2N straight. The
 // agent's own stream (exploration noise) is separate; build it with
@@ -54,9 +56,12 @@ inline constexpr std::uint64_t kTaskResetStream = 0x7461736B;  // "task"
 enum class TrainControl { Continue, Stop };
 
 struct TrainOptions {
-  Index trials = 100;           ///< trials to run in this call, >= 0
-  Index maxStepsPerTrial = 0;   ///< extra step limit per trial (0: only the task's own)
-  std::uint64_t seed = 0;       ///< root seed of the task-reset streams
+  Index trials = 100;          ///< trials to run in this call, >= 0
+  Index maxStepsPerTrial = 0;  ///< extra step limit per trial (0: only the task's own)
+  std::uint64_t seed = 0;      ///< root seed of the task-reset streams
+  /// Stream id of the task-reset streams: kTaskResetStream for learning;
+  /// evaluateGreedy (evaluate.hpp) runs its episodes on kEvalStream.
+  std::uint64_t resetStream = kTaskResetStream;
 
   void validate(ProblemList& problems) const {
     if (trials < 0) problems.add("trials must be >= 0, got ", trials);
@@ -67,40 +72,40 @@ struct TrainOptions {
 
 /// Statistics of one trial.
 struct TrialStats {
-  std::uint64_t trial = 0;        ///< global trial index (agent's count before the trial)
-  double trialReturn = 0.0;       ///< sum of the rewards r(t) of this trial
-  Index length = 0;               ///< control steps in this trial
-  std::optional<bool> success;    ///< task.success() after the trial; empty without the hook
-  bool terminal = false;          ///< ended by failure
-  bool truncated = false;         ///< ended by a limit (task's or maxStepsPerTrial)
-  bool aborted = false;           ///< ended because the task returned a non-finite state
-  Index actorUnits = 0;           ///< actor network units at the end of the trial
-  Index criticUnits = 0;          ///< critic network units at the end of the trial
-  std::uint64_t allocations = 0;  ///< units added in this trial, actor + critic
-  std::uint64_t eliminations = 0; ///< units removed in this trial, actor + critic
-  GrowthCounters actorGrowth;     ///< actor policy's cumulative counters after the trial
-  GrowthCounters criticGrowth;    ///< critic policy's cumulative counters after the trial
+  std::uint64_t trial = 0;           ///< global trial index (agent's count before the trial)
+  double trialReturn = 0.0;          ///< sum of the rewards r(t) of this trial
+  Index length = 0;                  ///< control steps in this trial
+  std::optional<bool> success;       ///< task.success() after the trial; empty without the hook
+  bool terminal = false;             ///< ended by failure
+  bool truncated = false;            ///< ended by a limit (task's or maxStepsPerTrial)
+  bool aborted = false;              ///< ended because the task returned a non-finite state
+  Index actorUnits = 0;              ///< actor network units at the end of the trial
+  Index criticUnits = 0;             ///< critic network units at the end of the trial
+  std::uint64_t allocations = 0;     ///< units added in this trial, actor + critic
+  std::uint64_t eliminations = 0;    ///< units removed in this trial, actor + critic
+  GrowthCounters actorGrowth;        ///< actor policy's cumulative counters after the trial
+  GrowthCounters criticGrowth;       ///< critic policy's cumulative counters after the trial
   std::uint64_t skippedUpdates = 0;  ///< updates skipped in this trial (L5)
-  std::uint64_t totalSteps = 0;   ///< the agent's cumulative step count after the trial
-  double wallSeconds = 0.0;       ///< wall-clock time of this trial, s (not deterministic)
+  std::uint64_t totalSteps = 0;      ///< the agent's cumulative step count after the trial
+  double wallSeconds = 0.0;          ///< wall-clock time of this trial, s (not deterministic)
 };
 
 /// What a step callback sees (references valid during the call only).
 template <class Agent, class T>
 struct StepInfo {
-  std::uint64_t trial;                           ///< global trial index
-  Index step;                                    ///< step within the trial, from 0
-  const typename T::State& state;                ///< s(t)
-  const typename Agent::ActionVector& action;    ///< u(t)
+  std::uint64_t trial;                              ///< global trial index
+  Index step;                                       ///< step within the trial, from 0
+  const typename T::State& state;                   ///< s(t)
+  const typename Agent::ActionVector& action;       ///< u(t)
   const Transition<typename T::State>& transition;  ///< r(t), s(t+1), flags from the task
-  const typename Agent::Result& result;          ///< what learn() did
+  const typename Agent::Result& result;             ///< what learn() did
 };
 
 /// The outcome of a train() call.
 struct TrainResult {
-  Index trials = 0;            ///< trials run (completed or stopped) in this call
-  std::uint64_t steps = 0;     ///< control steps in this call
-  bool stopped = false;        ///< a callback asked to stop
+  Index trials = 0;         ///< trials run (completed or stopped) in this call
+  std::uint64_t steps = 0;  ///< control steps in this call
+  bool stopped = false;     ///< a callback asked to stop
 };
 
 namespace detail {
@@ -162,7 +167,7 @@ TrainResult train(Agent& agent, T& task, const TrainOptions& options, Callbacks&
   }
   using Clock = std::chrono::steady_clock;
   TrainResult out;
-  const RandomStream resetRoot(options.seed, kTaskResetStream);
+  const RandomStream resetRoot(options.seed, options.resetStream);
 
   for (Index k = 0; k < options.trials && !out.stopped; ++k) {
     const auto start = Clock::now();

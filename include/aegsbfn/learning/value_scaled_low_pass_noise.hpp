@@ -1,38 +1,41 @@
-// examples/standup/value_scaled_low_pass_noise.hpp - the stand-up program's
-// exploration noise: low-pass-filtered Gaussian noise (aegsbfn::LowPassNoise)
-// whose output is optionally scaled down where the critic's value is high
-// (the idea of aegsbfn::ValueScaledNoise, Doya 2000), so that a robot that
-// has got up is not pushed over by its own exploration.
+// aegsbfn/learning/value_scaled_low_pass_noise.hpp - low-pass-filtered
+// Gaussian noise (aegsbfn::LowPassNoise) whose output is optionally scaled
+// down where the critic's value is high (the idea of
+// aegsbfn::ValueScaledNoise, Doya 2000), so that a robot that has got up is
+// not pushed over by its own exploration, and optionally by a per-trial
+// factor set between trials (setTrialScale; SuccessSettling sets it from the
+// recent success rate, success_settling.hpp).
 //
-//   n(t) = LowPass(t) * k(V(s(t))),
+//   n(t) = LowPass(t) * k(V(s(t))) * m,
 //   k(V) = max(minScale, min(1, (v1 - V) / (v1 - v0)))   if v1 > v0,
-//   k(V) = 1                                              otherwise (default).
+//   k(V) = 1                                              otherwise (default),
+//   m    = the trial scale, in [0, 1] (default 1).
 //
-// The filter runs unscaled (its state is LowPassNoise's), so with the
-// scaling off the draws and outputs are LowPassNoise's bit for bit, and so is
-// the checkpoint record (NoiseCodec below: id "low-pass", the same
-// parameters; the scaling adds noise.v0, noise.v1 and noise.min_scale).
+// The filter runs unscaled (its state is LowPassNoise's), so with both
+// scalings off the draws and outputs are LowPassNoise's bit for bit (a
+// factor of exactly 1 is not applied), and so is the checkpoint record
+// (NoiseCodec in aegsbfn/io/noise_serializer.hpp: id "low-pass", the same
+// parameters; the value scaling adds noise.v0, noise.v1 and noise.min_scale).
+// The trial scale is not part of the state: whoever sets it (a schedule)
+// keeps what it needs to set it again after a resume.
+// The same n(t) is what eq. 4 correlates with the TD error, so scaling it
+// down slows the actor's learning by the same factor.
 //
 // Thread safety: one policy per agent; not shared.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
-#include <string>
-#include <string_view>
-#include <vector>
 
 #include <Eigen/Core>
 
 #include "aegsbfn/core/error.hpp"
 #include "aegsbfn/core/random.hpp"
 #include "aegsbfn/core/types.hpp"
-#include "aegsbfn/io/noise_serializer.hpp"
 #include "aegsbfn/learning/low_pass_noise.hpp"
 #include "aegsbfn/learning/noise_policy.hpp"
 
-namespace aegsbfn::examples {
+namespace aegsbfn {
 
 class ValueScaledLowPassNoise {
  public:
@@ -60,12 +63,24 @@ class ValueScaledLowPassNoise {
     return std::max(params_.minScale, std::min(1.0, x));
   }
 
+  /// Sets the trial scale m (see the file comment), applied from the next
+  /// sample() on; call it between trials.
+  /// @param m in [0, 1]; throws std::invalid_argument otherwise (nothing changes).
+  void setTrialScale(double m) {
+    if (!(m >= 0.0 && m <= 1.0))
+      throwInvalidArgument("ValueScaledLowPassNoise::setTrialScale", "m must be in [0, 1], got ",
+                           m);
+    trialScale_ = m;
+  }
+  [[nodiscard]] double trialScale() const noexcept { return trialScale_; }
+
   void beginTrial(Index actionDim) { lowPass_.beginTrial(actionDim); }
 
   template <class Derived>
   void sample(RandomStream& rng, double value, Eigen::MatrixBase<Derived>& out) {
     lowPass_.sample(rng, value, out);
     if (scaled()) out *= typename Derived::Scalar(scale(value));
+    if (trialScale_ != 1.0) out *= typename Derived::Scalar(trialScale_);
   }
 
   [[nodiscard]] const Params& params() const noexcept { return params_; }
@@ -90,37 +105,9 @@ class ValueScaledLowPassNoise {
 
   Params params_;
   LowPassNoise lowPass_;
+  double trialScale_ = 1.0;
 };
 
 static_assert(NoisePolicy<ValueScaledLowPassNoise, Vector<double, 3>>);
 
-}  // namespace aegsbfn::examples
-
-namespace aegsbfn::io {
-
-/// The checkpoint record: LowPassNoise's (id, parameters, filter state), plus
-/// the scaling's parameters when it is on.
-template <>
-struct NoiseCodec<examples::ValueScaledLowPassNoise> {
-  using Noise = examples::ValueScaledLowPassNoise;
-  using Base = NoiseCodec<LowPassNoise>;
-  static constexpr const char* id = Base::id;
-  using State = Base::State;
-  static void parameters(const Noise& n, std::vector<NamedValue>& out) {
-    Base::parameters(n.lowPass(), out);
-    if (n.scaled()) {
-      out.push_back({"noise.v0", n.params().v0});
-      out.push_back({"noise.v1", n.params().v1});
-      out.push_back({"noise.min_scale", n.params().minScale});
-    }
-  }
-  static std::optional<std::string> firstNonFinite(const Noise& n) {
-    return Base::firstNonFinite(n.lowPass());
-  }
-  static void write(ByteWriter& w, const Noise& n) { Base::write(w, n.lowPass()); }
-  static State read(ByteReader& r, std::string_view prefix, Index actionDim) {
-    return Base::read(r, prefix, actionDim);
-  }
-};
-
-}  // namespace aegsbfn::io
+}  // namespace aegsbfn

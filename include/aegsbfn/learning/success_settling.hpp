@@ -1,0 +1,97 @@
+// aegsbfn/learning/success_settling.hpp - exploration that settles as the
+// learner succeeds (not in the paper; the chapter does not define its noise):
+// a per-trial factor m for the exploration noise n(t) of eq. 1,
+//
+//   m = 1 - (1 - floor) * S / window,
+//
+// S the number of successful trials among the last `window` trials (trials
+// before the first count as failures, so a few early successes barely move
+// m). With every recent trial a success the noise is `floor` times its
+// usual size; with none it is unchanged. Since eq. 4 correlates the same
+// n(t) with the TD error, the actor's learning slows by the same factor:
+// a controller that succeeds stops being rewritten by its own exploration,
+// and one that starts failing gets its full exploration back.
+//
+// floor = 1 (the default) is off: m = 1 always, and a noise policy that
+// skips a factor of exactly 1 (ValueScaledLowPassNoise::setTrialScale) then
+// draws and learns bit for bit as without it.
+//
+// Use: after each trial, record(success) and hand scale() to the noise
+// policy (settlingCallback() below is that train() trial callback). The
+// schedule's whole state is the success flags of the last `window` trials;
+// after a resume, record the finished trials' flags again in order
+// (monitor.csv holds them).
+//
+// Thread safety: one schedule per agent; not shared.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "aegsbfn/core/error.hpp"
+#include "aegsbfn/core/types.hpp"
+#include "aegsbfn/learning/train.hpp"
+
+namespace aegsbfn {
+
+class SuccessSettling {
+ public:
+  struct Params {
+    Index window = 100;  ///< trials the success rate is taken over, >= 1
+    double floor = 1.0;  ///< m when every trial of the window succeeded, in [0, 1]; 1: off
+  };
+
+  SuccessSettling() : SuccessSettling(Params{}) {}
+  /// Throws std::invalid_argument listing every problem of params.
+  explicit SuccessSettling(Params params) : params_(params) {
+    ProblemList problems("SuccessSettling::Params");
+    if (params_.window < 1) problems.add("window must be >= 1 trial, got ", params_.window);
+    if (!(params_.floor >= 0.0 && params_.floor <= 1.0))
+      problems.add("floor must be in [0, 1] (1: off), got ", params_.floor);
+    problems.throwIfAny();
+    flags_.assign(std::size_t(params_.window), false);
+  }
+
+  /// Adds the outcome of the trial that just ended.
+  void record(bool success) {
+    const std::size_t slot = std::size_t(trials_ % std::uint64_t(params_.window));
+    successes_ += Index(success) - Index(flags_[slot]);
+    flags_[slot] = success;
+    ++trials_;
+  }
+
+  /// m, see the file comment; exactly 1 when off or before any success.
+  [[nodiscard]] double scale() const noexcept {
+    if (successes_ == 0) return 1.0;
+    return 1.0 - (1.0 - params_.floor) * double(successes_) / double(params_.window);
+  }
+
+  /// floor < 1.
+  [[nodiscard]] bool enabled() const noexcept { return params_.floor < 1.0; }
+  /// S: successes among the last `window` recorded trials.
+  [[nodiscard]] Index successes() const noexcept { return successes_; }
+  /// Trials recorded in all.
+  [[nodiscard]] std::uint64_t trials() const noexcept { return trials_; }
+  [[nodiscard]] const Params& params() const noexcept { return params_; }
+
+ private:
+  Params params_;
+  std::vector<bool> flags_;  // ring of the last `window` outcomes
+  Index successes_ = 0;
+  std::uint64_t trials_ = 0;
+};
+
+/// The train() trial callback that records each trial's success (a task
+/// without success() counts as failing) and sets the agent's noise trial
+/// scale: agent.noise().setTrialScale(settling.scale()).
+/// @param settling, agent must outlive the callback.
+template <class Agent>
+[[nodiscard]] auto settlingCallback(SuccessSettling& settling, Agent& agent) {
+  return [&settling, &agent](const TrialStats& stats) {
+    settling.record(stats.success.value_or(false));
+    agent.noise().setTrialScale(settling.scale());
+  };
+}
+
+}  // namespace aegsbfn

@@ -1,0 +1,140 @@
+// Success settling (exploration that settles with the recent success rate)
+// and ValueScaledLowPassNoise's trial scale: the factor against its formula
+// over a hand-worked sequence, the ring's window, off = bit for bit the
+// unscaled noise, the scaled draws exactly m times the unscaled ones, the
+// train() callback on a task that always succeeds, and bad parameters.
+#include <catch2/catch.hpp>
+
+#include <string>
+#include <vector>
+
+#include "aegsbfn/growth/a_gsbfn.hpp"
+#include "aegsbfn/learning/actor_critic.hpp"
+#include "aegsbfn/learning/low_pass_noise.hpp"
+#include "aegsbfn/learning/success_settling.hpp"
+#include "aegsbfn/learning/train.hpp"
+#include "aegsbfn/learning/value_scaled_low_pass_noise.hpp"
+#include "learning_test_support.hpp"
+#include "test_types.hpp"
+
+using namespace aegsbfn;
+using aegsbfn::test::bitIdentical;
+
+TEST_CASE("SuccessSettling: m = 1 - (1 - floor) S / window over a worked sequence",
+          "[learning][settling]") {
+  SuccessSettling s({.window = 4, .floor = 0.2});
+  CHECK(s.enabled());
+  CHECK(s.scale() == 1.0);
+  // outcomes:  T     F     T     T     F     F     F     F
+  // S after:   1     1     2     3     2     2     1     0   (window of 4)
+  const std::vector<bool> outcomes{true, false, true, true, false, false, false, false};
+  const std::vector<int> expectedS{1, 1, 2, 3, 2, 2, 1, 0};
+  for (std::size_t k = 0; k < outcomes.size(); ++k) {
+    s.record(outcomes[k]);
+    INFO("after trial " << k + 1);
+    CHECK(s.successes() == expectedS[k]);
+    CHECK(s.scale() == Approx(1.0 - 0.8 * expectedS[k] / 4.0).epsilon(1e-15));
+  }
+  CHECK(s.trials() == 8);
+  CHECK(s.scale() == 1.0);  // no success in the window: exactly 1
+  for (int k = 0; k < 4; ++k) s.record(true);
+  CHECK(s.scale() == Approx(0.2).epsilon(1e-15));  // a full window of successes: the floor
+}
+
+TEST_CASE("SuccessSettling: floor 1 is off, m stays exactly 1", "[learning][settling]") {
+  SuccessSettling s;  // defaults: window 100, floor 1
+  CHECK_FALSE(s.enabled());
+  for (int k = 0; k < 150; ++k) s.record(k % 3 != 0);
+  CHECK(s.successes() == 67);  // 100 trials 50..149: k % 3 != 0 for 67 of them
+  CHECK(s.scale() == 1.0);
+}
+
+TEST_CASE("SuccessSettling: bad parameters name what was expected and what came",
+          "[learning][settling]") {
+  try {
+    SuccessSettling s({.window = 0, .floor = 1.5});
+    FAIL("no exception");
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    CHECK_THAT(m, Catch::Contains("window must be >= 1 trial, got 0"));
+    CHECK_THAT(m, Catch::Contains("floor must be in [0, 1] (1: off), got 1.5"));
+  }
+}
+
+TEST_CASE(
+    "ValueScaledLowPassNoise: the trial scale multiplies the draws, 1 leaves them bit for bit",
+    "[learning][settling][noise]") {
+  ValueScaledLowPassNoise::Params p{
+      .sigma = 0.7, .tau = 0.1, .dt = 0.01, .v0 = -6.0, .v1 = -1.0, .minScale = 0.1};
+  ValueScaledLowPassNoise plain(p), one(p), half(p);
+  one.setTrialScale(1.0);
+  half.setTrialScale(0.5);
+  CHECK(half.trialScale() == 0.5);
+  RandomStream r1(7), r2(7), r3(7);
+  plain.beginTrial(3);
+  one.beginTrial(3);
+  half.beginTrial(3);
+  Eigen::Vector3d a, b, c;
+  for (int k = 0; k < 200; ++k) {
+    const double value = -7.0 + 0.03 * k;  // through the whole value ramp
+    plain.sample(r1, value, a);
+    one.sample(r2, value, b);
+    half.sample(r3, value, c);
+    REQUIRE(bitIdentical(a, b));
+    REQUIRE(bitIdentical(Eigen::Vector3d(0.5 * a), c));  // times 0.5 is exact
+  }
+  CHECK(half.state() == plain.state());  // the filter runs unscaled
+
+  // Both scalings off: LowPassNoise's draws bit for bit.
+  ValueScaledLowPassNoise off({.sigma = 0.7, .tau = 0.1, .dt = 0.01});
+  LowPassNoise low({0.7, 0.1, 0.01});
+  RandomStream r4(9), r5(9);
+  off.beginTrial(3);
+  low.beginTrial(3);
+  for (int k = 0; k < 50; ++k) {
+    off.sample(r4, -3.0, a);
+    low.sample(r5, -3.0, b);
+    REQUIRE(bitIdentical(a, b));
+  }
+
+  CHECK_THROWS_WITH(half.setTrialScale(1.5), Catch::Contains("m must be in [0, 1], got 1.5"));
+  CHECK(half.trialScale() == 0.5);  // unchanged
+}
+
+namespace {
+/// One step, always a success: the settling sees a success every trial.
+struct AlwaysSucceeds {
+  using State = Vector<double, 2>;
+  using Action = Vector<double, 1>;
+  State reset(RandomStream&) { return State(0.5, 0.0); }
+  Transition<State> step(const Action&) {
+    Transition<State> t;
+    t.next = State(0.5, 0.0);
+    t.reward = 0.0;
+    t.truncated = true;
+    return t;
+  }
+  [[nodiscard]] bool success() const { return true; }
+};
+static_assert(Task<AlwaysSucceeds>);
+}  // namespace
+
+TEST_CASE("settlingCallback: train() trials settle the agent's noise to the floor",
+          "[learning][settling]") {
+  using Agent = ActorCritic<2, 1, AGsbfnGrowth, AGsbfnGrowth, ValueScaledLowPassNoise>;
+  ActorCriticParams p;
+  p.uMax = {1.0};
+  auto shape = ShapeMatrix<2>::uniform(2, 1.0);
+  Agent agent(p, Agent::ActorNetwork(shape), Agent::CriticNetwork(shape), AGsbfnGrowth{},
+              AGsbfnGrowth{}, ValueScaledLowPassNoise({.sigma = 0.3}), RandomStream(1));
+  SuccessSettling settling({.window = 10, .floor = 0.25});
+  AlwaysSucceeds task;
+  TrainOptions o;
+  o.trials = 5;
+  train(agent, task, o, settlingCallback(settling, agent));
+  CHECK(agent.noise().trialScale() == Approx(1.0 - 0.75 * 5.0 / 10.0).epsilon(1e-15));
+  o.trials = 20;
+  train(agent, task, o, settlingCallback(settling, agent));
+  CHECK(agent.noise().trialScale() == Approx(0.25).epsilon(1e-15));
+  CHECK(settling.trials() == 25);
+}
