@@ -2,19 +2,19 @@
 // the sagittal HOAP-1 model learns to stand up from a chair with an
 // actor-critic over AE-GSBFN (or A-GSBFN, --growth a) networks.
 //
-// Defaults: the paper's learner parameters (ALGORITHM.md §5): gamma 0.9,
+// Defaults: the paper's learner parameters (docs/standup.md): gamma 0.9,
 // alpha 0.1, beta 0.02, lambda 0.6, dt 0.01 s, u_max = pi/36, M = diag(1,
 // 0.57, 1, 0.57, 1, 0.57, 1, 0.57) for actor and critic, delta_max 0.5,
 // a_min 0.4, T_add 1 s, eta 0.9, xi_max 5, T_erase 3 s. What the chapter
 // does not give is ours, chosen so that this model can stand up (each
-// choice measured, docs/reproducing.md "Fifth session" and "Sixth
-// session"): a leaned seated start pressed onto the seat (the knee target
+// choice measured, docs/reproducing.md "Presets and variants"): a
+// leaned seated start pressed onto the seat (the knee target
 // 0.05 rad more flexed than the posture), servo kp 100 N m/rad, targets
 // kept from passing the upright stance (hip <= 0, ankle <= -0.04 rad), and
 // low-pass Gaussian noise (Morimoto & Doya; sigma 0.3 pre-squash, tau
 // 0.1 s) scaled down where the critic's value is high
 // (value_scaled_low_pass_noise.hpp).
-// presets/paper-model.yaml restores the earlier defaults (the plain plant,
+// presets/paper-model.yaml runs the plain model (the plant's servo gains,
 // feet drawn back, sigma 1.0 unscaled noise).
 // Task parameters and their readings: docs/standup.md.
 //
