@@ -15,6 +15,7 @@
 #include "aegsbfn/simbody/humanoid_plant.hpp"
 #include "aegsbfn/simbody/sagittal_humanoid.hpp"
 #include "aegsbfn/simbody/urdf_reader.hpp"
+#include "../examples/stamping/stamping_task.hpp"
 
 using namespace aegsbfn;
 
@@ -208,6 +209,28 @@ int main(int argc, char** argv) try {
         q[i] = std::clamp(std::clamp(q[i] + u(rng), q0[i] - 0.05, q0[i] + 0.05), lo[i], hi[i]);
       (void)p.setTargets(q);
     }));
+  }
+  // ---- 3-D 20 DOF stamping: StampingTask's scripted baseline (IK of both
+  // legs and the plant step, 1790 steps = 17.9 s per trial)
+  {
+    aegsbfn::examples::StampingTask task;
+    RandomStream rng(1);
+    double wall = 0.0;
+    std::int64_t steps = 0;
+    for (int t = 0; t < trials; ++t) {
+      (void)task.reset(rng);
+      const auto t0 = std::chrono::steady_clock::now();
+      for (;;) {
+        const auto tr = task.step(task.idealAction());
+        if (tr.terminal || tr.truncated) break;
+      }
+      wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      steps += task.steps();
+    }
+    std::printf("-- 3-D 20 DOF stamping (StampingTask defaults)\n");
+    std::printf("%-44s RTF %7.1f  %s after %.2f s\n", "  stamp: scripted template, IK each step",
+                double(steps) * task.params().dt / wall, toString(task.outcome()),
+                double(task.steps()) * task.params().dt);
   }
   return 0;
 } catch (const std::exception& e) {
