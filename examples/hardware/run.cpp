@@ -71,6 +71,7 @@ struct Options {
   std::optional<std::string> imu;
   std::optional<std::string> jointMap;
   std::int64_t periods = -1;
+  std::int64_t busTimeoutUs = 5000;
   bool realtime = false;
   std::string out = "run.csv";
   std::string limits = "task";
@@ -157,14 +158,15 @@ int drive(aegsbfn::SafetyGuard<Hardware>& guard, Clock& clock, Policy& policy,
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const aegsbfn::GuardMode endMode = guard.mode();
   (void)guard.deactivate();
   if (!csv) throw std::runtime_error("cannot write " + csvPath);
 
   const aegsbfn::SafetyCounters& c = guard.counters();
   const aegsbfn::LoopStats& st = loop.stats();
   std::cout << program << ": " << periods << " periods on " << targetName << " in " << wall
-            << " s (" << double(periods) / wall << " periods/s); guard " << toString(guard.mode())
-            << (guard.mode() == aegsbfn::GuardMode::SafeHold
+            << " s (" << double(periods) / wall << " periods/s); guard " << toString(endMode)
+            << (endMode == aegsbfn::GuardMode::SafeHold
                     ? std::string(" (") + std::string(toString(guard.latchedFault())) + ")"
                     : std::string())
             << ", interventions " << c.interventions() << "\n";
@@ -179,7 +181,7 @@ int drive(aegsbfn::SafetyGuard<Hardware>& guard, Clock& clock, Policy& policy,
               << " value " << f.value << "\n";
   }
   std::cout << "trajectory: " << csvPath << "\n";
-  return guard.mode() == aegsbfn::GuardMode::SafeHold ? 3 : 0;
+  return endMode == aegsbfn::GuardMode::SafeHold ? 3 : 0;
 }
 
 template <class Hardware, class Policy, class AfterWrite, class Chest>
@@ -207,8 +209,8 @@ aegsbfn::SafetyGuardParams guardParams(const Options& o, const ex::StandUpParams
   g.upper = jointUpper;
   g.period = task.dt;
   if (o.limits == "task") {
-    const double firstStep = (startTargets - measured).cwiseAbs().maxCoeff();
-    ex::matchGuardToTask(g, task.uMax, task.dt, firstStep);
+    ex::matchGuardToTask(g, task.uMax, task.dt, task.startTargetOffset,
+                         (startTargets - measured).cwiseAbs().maxCoeff());
     const double room =
         std::min((targetLower - jointLower).minCoeff(), (jointUpper - targetUpper).minCoeff());
     g.positionMargin = std::clamp(room, 0.0, g.positionMargin);
@@ -304,6 +306,7 @@ int runAgent(const Options& o, const ex::StandUpRunConfig& cfg, Agent& agent) {
 
   aegsbfn::DynamixelBusParams bus;
   bus.joints = readJointMap(o.jointMap.value_or(""), names);
+  bus.timeout = std::chrono::microseconds(o.busTimeoutUs);
   aegsbfn::DynamixelBus<> dxl(aegsbfn::SerialPort(target.device, target.baud), bus);
   if (auto s = dxl.configure(); !s) throw std::runtime_error("dynamixel: " + s.detail);
   aegsbfn::JointState first;
@@ -342,6 +345,9 @@ int main(int argc, char** argv) {
                    "dynamixel: YAML 'joints: [{name, id, direction, offset}]' in the order "
                    "hip_pitch, knee, ankle_pitch (default IDs 1, 2, 3, direction 1, offset 0)")
         ->check(CLI::ExistingFile);
+    app.add_option("--bus-timeout-us", o.busTimeoutUs,
+                   "dynamixel: wait for each answer this long before a retry, us (default 5000)")
+        ->check(CLI::PositiveNumber);
     app.add_option("--periods", o.periods,
                    "control periods to run (default: task.trial_seconds / task.dt)")
         ->check(CLI::NonNegativeNumber);

@@ -176,21 +176,32 @@ struct RunTarget {
   return t;
 }
 
-/// The guard's rate limits that let every command of the stand-up task
-/// through unchanged: targets move by at most u_max per period after the
-/// first command, which may jump by `firstStep` from the measured start
-/// position (the task's start targets are pressed past the settled posture).
-/// velocity: (firstStep + u_max) / T; acceleration: twice that over T (a
-/// full reversal); the start window 0 and the ramp as fast as the velocity
-/// limit, so the first command goes through.
-/// @param uMax rad; @param dt T, s; @param firstStep rad (>= 0)
-inline void matchGuardToTask(SafetyGuardParams& g, double uMax, double dt, double firstStep) {
-  const double v = (firstStep + uMax) / dt;
+/// The guard's limits matched to the stand-up task (--limits task): every
+/// command the task can give passes unchanged while the joints start where
+/// the task starts. After the first command the targets move by at most
+/// u_max per period; the first may jump from the measured position to the
+/// start targets (start_angles + start_target_offset, pressed past the
+/// settled posture) plus one step. With `jump` = max |start_target_offset| +
+/// u_max, the bound of that first jump, the velocity limit is (jump + u_max)
+/// / T and the acceleration limit twice that over T (a full reversal). When
+/// the measured start lies within `jump` of the start targets, the start
+/// window is 0 and the ramp as fast as the velocity limit (the first command
+/// goes through); otherwise the library's start window and 0.5 rad/s ramp
+/// bring the joints to the policy's targets.
+/// @param uMax rad; @param dt T, s; @param startOffset rad (3)
+/// @param startDistance max |start targets - measured position|, rad
+inline void matchGuardToTask(SafetyGuardParams& g, double uMax, double dt,
+                             const std::vector<double>& startOffset, double startDistance) {
+  double jump = uMax;
+  for (double o : startOffset) jump = std::max(jump, std::abs(o) + uMax);
+  const double v = (jump + uMax) / dt;
   g.maxVelocity = v;
   g.maxAcceleration = 2.0 * v / dt;
-  g.rampVelocity = v;
-  g.startWindow = 0.0;
   g.period = dt;
+  if (startDistance <= jump) {
+    g.rampVelocity = v;
+    g.startWindow = 0.0;
+  }
 }
 
 /// Trunk pitch and pitch rate (rad, rad/s; forward lean > 0) for the state.
