@@ -1,0 +1,335 @@
+// The stamping experiment (examples/stamping/): the gait template (the
+// committed CSV is the generator's output; its timeline, lift and sway),
+// the template reader's errors, the legs' IK over the template's range
+// (round trips, soles parallel to the ground), StampingTask's state, reward
+// and fall on scripted inputs (the scripted baseline stamps the full 17.9 s,
+// the hold baseline falls to the right at the first lift), parameter
+// validation, and the aegsbfn-stamping program's outputs.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "stamping/stamping_gait.hpp"
+#include "stamping/stamping_task.hpp"
+
+namespace fs = std::filesystem;
+using namespace aegsbfn;
+using namespace aegsbfn::examples;
+
+namespace {
+
+const std::string kGait = std::string(AEGSBFN_MODEL_DIR) + "/hoap1/stamping_gait.csv";
+
+fs::path freshDir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() /
+                     ("aegsbfn-test-stamping-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(p);
+  return p;
+}
+
+int run(const std::string& args) {
+  const std::string cmd = std::string(AEGSBFN_STAMPING_EXE) + " " + args + " >/dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::vector<std::string> lines(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> out;
+  std::string l;
+  while (std::getline(in, l)) out.push_back(l);
+  return out;
+}
+
+std::vector<std::string> cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string c;
+  while (std::getline(ss, c, ',')) out.push_back(c);
+  return out;
+}
+
+fs::path writeFile(const std::string& name, const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / (name + "-" + std::to_string(::getpid()) + ".csv");
+  std::ofstream(p) << text;
+  return p;
+}
+
+/// Runs a whole trial with u(t) from `policy`.
+template <class Policy>
+void runTrial(StampingTask& t, Policy policy) {
+  RandomStream rng(1);
+  t.reset(rng);
+  for (;;) {
+    const auto tr = t.step(policy(t));
+    if (tr.terminal || tr.truncated) return;
+  }
+}
+
+}  // namespace
+
+TEST_CASE("stamping gait: the committed CSV is the generator's output", "[stamping]") {
+  std::ostringstream made;
+  writeStampingGait(made, makeStampingGait());
+  std::ifstream in(kGait);
+  std::stringstream committed;
+  committed << in.rdbuf();
+  REQUIRE(committed.str() == made.str());
+}
+
+TEST_CASE("stamping gait: timeline, lift and sway of the template", "[stamping]") {
+  const auto g = readStampingGait(kGait);
+  REQUIRE(g.size() == 1790);
+  CHECK(g.front().t == 0.0);
+  CHECK(g.back().t == Approx(17.89));
+  // Support switches at the decoded swing times, right foot first.
+  int swings = 0;
+  for (std::size_t k = 1; k < g.size(); ++k)
+    if (g[k].support != g[k - 1].support && g[k].support != Support::Double) {
+      ++swings;
+      CHECK(g[k].support == (swings % 2 == 1 ? Support::Left : Support::Right));
+      CHECK(g[k].t == Approx(StampingGaitData::swings[2 * std::size_t(swings - 1)]).margin(0.011));
+    }
+  CHECK(swings == 12);
+  double firstPeak = 0.0, steadyPeak = 0.0, yMin = 1.0, yMax = -1.0;
+  for (const auto& s : g) {
+    if (s.support == Support::Double) CHECK(s.idleHeight == 0.0);
+    (s.step == 1 ? firstPeak : steadyPeak) =
+        std::max(s.step == 1 ? firstPeak : steadyPeak, s.idleHeight);
+    CHECK(s.waistY == Approx(-0.1816 * std::sin(s.hipRoll)).margin(1e-6));
+    yMin = std::min(yMin, s.waistY);
+    yMax = std::max(yMax, s.waistY);
+    // Over the support foot at mid-swing: left support -> waist left.
+    if (s.support != Support::Double && s.idleHeight > 0.019)
+      CHECK((s.support == Support::Left ? s.waistY : -s.waistY) > 0.03);
+  }
+  CHECK(firstPeak == Approx(0.015).margin(3e-4));
+  CHECK(steadyPeak == Approx(0.020).margin(3e-4));
+  CHECK(yMin == Approx(-0.049).margin(0.002));
+  CHECK(yMax == Approx(0.043).margin(0.002));
+  CHECK(g.front().waistY == 0.0);
+  CHECK(std::abs(g.back().waistY) < 1e-6);
+}
+
+TEST_CASE("stamping gait: bad template files fail with the line and the reason", "[stamping]") {
+  const std::string head = std::string(kGaitHeader) + "\n";
+  const auto message = [](const fs::path& p) {
+    try {
+      (void)readStampingGait(p.string());
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(message("/nonexistent/gait.csv"), Catch::Contains("cannot open"));
+  CHECK_THAT(message(writeFile("gait-header", "t,support\n0,double,0,0,0,0\n")),
+             Catch::Contains(":1: expected the header"));
+  CHECK_THAT(message(writeFile("gait-support", head + "0.00,both,0,0,0,0\n")),
+             Catch::Contains(":2: support must be double, left or right, got 'both'"));
+  CHECK_THAT(message(writeFile("gait-gap", head + "0.00,double,0,0,0,0\n0.02,double,0,0,0,0\n")),
+             Catch::Contains(":3: expected t = 0.01"));
+  CHECK_THAT(message(writeFile("gait-lift", head + "0.00,double,0.01,0,0,0\n")),
+             Catch::Contains("idle_height must be 0 in double support"));
+  CHECK_THAT(message(writeFile("gait-number", head + "0.00,left,x,0,0,0\n")),
+             Catch::Contains("expected 6 numeric fields"));
+  CHECK_THAT(message(writeFile("gait-empty", head)), Catch::Contains("no rows"));
+}
+
+TEST_CASE("stamping IK: round trips over the template's range, soles parallel to the ground",
+          "[stamping]") {
+  const auto g = readStampingGait(kGait);
+  for (const LegSide side : {LegSide::Right, LegSide::Left}) {
+    StampingLegIk ik(side, 0.01, 0.003, 3e-4);
+    const auto full = hoap1LegChain<double>(side, LegDirection::PelvisToFoot);
+    auto ws = full.makeWorkspace();
+    const double y = side == LegSide::Left ? 0.039 : -0.039;
+    IkCounts counts;
+    for (std::size_t k = 0; k < g.size(); k += 7) {
+      const double lift =
+          (side == LegSide::Right) == (g[k].support == Support::Left) ? g[k].idleHeight : 0.0;
+      for (const double dp : {0.0, 0.003, -0.003}) {  // inside the 18 deg ankle roll
+        const double p = g[k].waistY + dp;
+        const Eigen::Vector3d ankle(-0.01, y - p, lift + 0.040 - 0.2216);
+        const Eigen::Matrix<double, 6, 1> q = ik.solve(ankle, counts);
+        const Eigen::Isometry3d sole = full.forwardKinematics(q, ws);
+        CHECK((sole.translation() - (ankle - Eigen::Vector3d(0, 0, 0.040))).norm() < 2e-5);
+        CHECK((sole.linear() - Eigen::Matrix3d::Identity()).norm() < 1e-9);
+        CHECK(q[0] == 0.0);
+      }
+    }
+    CHECK(counts.solves > 700);
+    CHECK(counts.notConverged == 0);
+    CHECK(counts.singular == 0);
+    CHECK(counts.jointLimit == 0);
+    CHECK(counts.damped == counts.solves);  // w < w0 = 0.003 m^3 everywhere (docs/stamping.md)
+  }
+}
+
+TEST_CASE("stamping IK: targets out of reach or past the limits are counted, never hidden",
+          "[stamping]") {
+  StampingLegIk ik(LegSide::Right, 0.01, 0.003, 3e-4);
+  IkCounts c;
+  (void)ik.solve(Eigen::Vector3d(0, -0.039, -0.30), c);  // 0.30 m: beyond the 0.197 m leg
+  CHECK(c.notConverged == 1);
+  IkCounts straight;
+  (void)ik.solve(Eigen::Vector3d(0, -0.039, -0.1969), straight);  // knee all but straight
+  CHECK(ik.manipulability() < 1.26e-3);                           // below the crouch's
+  CHECK(straight.singular == (ik.manipulability() < 3e-4 ? 1u : 0u));
+  IkCounts wide;
+  (void)ik.solve(Eigen::Vector3d(0, -0.039 - 0.09, -0.17), wide);  // ankle roll past 18 deg
+  CHECK(wide.jointLimit == 1);
+  CHECK(wide.failures() >= 1);
+}
+
+TEST_CASE("StampingTask: parameters are validated with one message naming each key", "[stamping]") {
+  StampingParams p;
+  p.uMax = 0.0;
+  p.waistHeight = 0.3;
+  p.maxRoll = -1.0;
+  try {
+    StampingTask t(p);
+    FAIL("no exception");
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    CHECK_THAT(m, Catch::Contains("u_max"));
+    CHECK_THAT(m, Catch::Contains("waist_height must be in (0.1, 0.237) m"));
+    CHECK_THAT(m, Catch::Contains("max_roll"));
+  }
+  StampingParams q;
+  q.gaitFile = "/nonexistent/gait.csv";
+  CHECK_THROWS_WITH(StampingTask(q), Catch::Contains("cannot open '/nonexistent/gait.csv'"));
+}
+
+TEST_CASE("StampingTask: start state, action clip and the reward of eq. 22", "[stamping]") {
+  StampingTask t;
+  RandomStream rng(1);
+  const auto s = t.reset(rng);
+  // Crouch, p = 0: hip rolls 0, the same hip pitch and knee on both legs.
+  CHECK(std::abs(s[0]) < 0.01);
+  CHECK(std::abs(s[2]) < 0.01);
+  CHECK(s[10] == Approx(s[12]).margin(0.01));
+  CHECK(s[14] == Approx(s[16]).margin(0.01));
+  CHECK(s[14] > 0.7);  // knee about 45 deg
+  CHECK(s[10] == Approx(t.angle(0, 2)));
+  CHECK(s[18] == Approx(t.imu().pitch));
+  CHECK(s[8] == Approx(t.imu().roll));
+  // u beyond u_max is clipped and counted; the reward is -20 |p - p(0)|.
+  auto tr = t.step(StampingTask::Action(0.01));
+  CHECK(t.p() == Approx(0.0025));
+  CHECK(t.trialStats().actionClips == 1);
+  CHECK(tr.reward == Approx(-20.0 * 0.0025));
+  tr = t.step(StampingTask::Action(-0.001));
+  CHECK(t.p() == Approx(0.0015));
+  CHECK(tr.reward == Approx(-20.0 * 0.0015));
+  CHECK_FALSE(tr.terminal);
+  // p moved left: the hips roll the feet to the right of the waist.
+  for (int k = 0; k < 30; ++k) tr = t.step(StampingTask::Action(0.001));
+  CHECK(t.state()[0] < -0.05);
+  CHECK(t.state()[2] < -0.05);  // left hip roll too
+  CHECK(t.state()[4] > 0.05);   // right ankle roll = -hip roll
+}
+
+TEST_CASE("StampingTask: the scripted baseline stamps the full 17.9 s", "[stamping]") {
+  StampingTask t;
+  t.setRecording(true);
+  runTrial(t, [](const StampingTask& task) { return task.idealAction(); });
+  CHECK(t.outcome() == StampingOutcome::Stamped);
+  CHECK(t.success());
+  CHECK(t.steps() == 1790);
+  CHECK(t.direction() == FallDirection::None);
+  const auto& st = t.trialStats();
+  CHECK(st.pMin == Approx(-0.049).margin(0.002));
+  CHECK(st.pMax == Approx(0.043).margin(0.002));
+  CHECK(st.ik.failures() == 0);
+  // The idle foot clears the floor by at least 15 mm in every left step
+  // after the first (10.7 mm), and rises in every right step.
+  CHECK(st.clearance[1] > 0.01);
+  for (std::size_t k = 3; k < 12; k += 2) CHECK(st.clearance[k] > 0.015);
+  for (std::size_t k = 0; k < 12; k += 2) CHECK(st.clearance[k] > 0.0);
+  // The step log follows the template.
+  REQUIRE(t.stepLog().size() == 1790);
+  double worst = 0.0;
+  for (const auto& r : t.stepLog()) worst = std::max(worst, std::abs(r.p - r.pIdeal));
+  CHECK(worst < 1e-9);
+}
+
+TEST_CASE("StampingTask: the hold baseline falls to the right at the first lift", "[stamping]") {
+  StampingTask t;
+  runTrial(t, [](const StampingTask&) { return StampingTask::Action(0.0); });
+  CHECK(t.outcome() == StampingOutcome::Fell);
+  CHECK(t.direction() == FallDirection::Right);
+  const double fall = double(t.steps()) * 0.01;
+  CHECK(fall > 1.35);  // the right foot lifts at 1.35 s
+  CHECK(fall < 3.0);
+  CHECK(t.imu().roll > 0.0);  // leaning right
+  // The fall step's reward is the fall reward, and the trial is over.
+  RandomStream rng(1);
+  t.reset(rng);
+  Transition<StampingTask::State> tr;
+  do tr = t.step(StampingTask::Action(0.0));
+  while (!tr.terminal && !tr.truncated);
+  CHECK(tr.terminal);
+  CHECK(tr.reward == -20.0);
+}
+
+TEST_CASE("StampingTask: a waist pushed far left falls to the left", "[stamping]") {
+  StampingParams p;
+  p.pMax = 0.06;
+  StampingTask t(p);
+  runTrial(t, [](const StampingTask&) { return StampingTask::Action(0.0025); });
+  CHECK(t.outcome() == StampingOutcome::Fell);
+  CHECK(t.direction() == FallDirection::Left);
+  CHECK(t.trialStats().pMax == Approx(0.06));
+  CHECK(t.trialStats().ik.jointLimit > 0);  // ankle roll at its 18 deg limit
+}
+
+TEST_CASE("aegsbfn-stamping: the baselines, a short run's outputs and bad input", "[stamping]") {
+  const fs::path scripted = freshDir("scripted");
+  REQUIRE(run("--policy scripted --out " + scripted.string()) == 0);
+  auto rows = lines(scripted / "trials.csv");
+  REQUIRE(rows.size() == 2);
+  auto c = cells(rows[1]);
+  CHECK(c[1] == "stamped");
+  CHECK(c[3] == "17.90");
+  CHECK(fs::exists(scripted / "steps-trial-00001.csv"));
+  CHECK(lines(scripted / "steps-trial-00001.csv").size() == 1791);
+
+  const fs::path hold = freshDir("hold");
+  REQUIRE(run("--policy hold --out " + hold.string()) == 3);
+  c = cells(lines(hold / "trials.csv")[1]);
+  CHECK(c[1] == "fell");
+  CHECK(c[4] == "right");
+
+  const fs::path learn = freshDir("learn");
+  REQUIRE(run("--trials 3 --seed 2 --out " + learn.string()) == 0);
+  CHECK(lines(learn / "monitor.csv").size() == 2 + 3);
+  CHECK(lines(learn / "trials.csv").size() == 1 + 3);
+  std::ifstream sj(learn / "summary.json");
+  std::stringstream summary;
+  summary << sj.rdbuf();
+  CHECK_THAT(summary.str(), Catch::Contains("\"mean_time_to_fall_last_100\""));
+  CHECK_THAT(summary.str(), Catch::Contains("\"full_trials\""));
+  CHECK_THAT(summary.str(), Catch::Contains("\"ik_not_converged\": 0"));
+  // The l column of monitor.csv is the steps survived = trials.csv's steps.
+  const auto mon = lines(learn / "monitor.csv");
+  const auto tri = lines(learn / "trials.csv");
+  for (int k = 0; k < 3; ++k) {
+    const auto m = cells(mon[std::size_t(k) + 2]);
+    CHECK(m[1] == cells(tri[std::size_t(k) + 1])[2]);
+  }
+
+  CHECK(run("--policy walk") == 2);
+  CHECK(run("--trials 1 --config /nonexistent.yaml") == 2);
+  const fs::path bad = freshDir("bad");
+  fs::create_directories(bad);
+  std::ofstream(bad / "c.yaml") << "task:\n  u_max: 0.001\n";
+  CHECK(run("--trials 1 --config " + (bad / "c.yaml").string()) == 2);  // != agent.u_max
+  CHECK(run("--visualize --trials 1") == 2);
+}
