@@ -252,7 +252,8 @@ TEST_CASE("StampingTask: the scripted baseline stamps the full 17.9 s", "[stampi
   // after the first (10.7 mm), and rises in every right step.
   CHECK(st.clearance[1] > 0.01);
   for (std::size_t k = 3; k < 12; k += 2) CHECK(st.clearance[k] > 0.015);
-  for (std::size_t k = 0; k < 12; k += 2) CHECK(st.clearance[k] > 0.0);
+  // (the first right step lifts it 0.7 mm, too little to test on)
+  for (std::size_t k = 2; k < 12; k += 2) CHECK(st.clearance[k] > 0.001);
   // The step log follows the template.
   REQUIRE(t.stepLog().size() == 1790);
   double worst = 0.0;
