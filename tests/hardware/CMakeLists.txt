@@ -28,3 +28,16 @@ if(AEGSBFN_BUILD_EXAMPLES)
     AEGSBFN_SERVO_SIM="$<TARGET_FILE:aegsbfn-servo-sim>")
   add_dependencies(test_servo_sim_program aegsbfn-servo-sim)
 endif()
+
+# aegsbfn-run on the plant in-process, the loopback and aegsbfn-servo-sim,
+# with a checkpoint that aegsbfn-standup trains in the test.
+if(AEGSBFN_BUILD_EXAMPLES AND TARGET aegsbfn::simbody)
+  aegsbfn_add_test(test_run_program SOURCES test_run_program.cpp
+    LIBS aegsbfn_examples_common aegsbfn::simbody LABELS unit hardware simbody)
+  target_include_directories(test_run_program PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+  target_compile_definitions(test_run_program PRIVATE
+    AEGSBFN_RUN_EXE="$<TARGET_FILE:aegsbfn-run>"
+    AEGSBFN_STANDUP_EXE="$<TARGET_FILE:aegsbfn-standup>"
+    AEGSBFN_SERVO_SIM="$<TARGET_FILE:aegsbfn-servo-sim>")
+  add_dependencies(test_run_program aegsbfn-run aegsbfn-standup aegsbfn-servo-sim)
+endif()
