@@ -36,8 +36,13 @@ fs::path freshDir(const std::string& name) {
   return p;
 }
 
+/// Runs aegsbfn-standup; without the perturbed starts (20 fresh plants per
+/// run) unless args ask for them.
 int run(const std::string& args) {
-  const std::string cmd = std::string(AEGSBFN_STANDUP_EXE) + " " + args + " >/dev/null 2>&1";
+  const std::string perturbed =
+      args.find("--eval-perturbed") == std::string::npos ? " --eval-perturbed 0" : "";
+  const std::string cmd =
+      std::string(AEGSBFN_STANDUP_EXE) + " " + args + perturbed + " >/dev/null 2>&1";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
