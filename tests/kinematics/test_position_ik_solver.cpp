@@ -164,6 +164,24 @@ TEST_CASE("Position IK stops at the iteration cap and says so", "[kinematics][ik
   CHECK(withRestarts.iterations == 2 * (1 + PositionIkParameters{}.restarts));
 }
 
+TEST_CASE("Position IK reports the manipulability at q0 when q0 already meets the target",
+          "[kinematics][ik]") {
+  const auto leg = hoap1LegChain(LegSide::Left, LegDirection::PelvisToFoot);
+  const PositionIkSolver<6> solver(leg, PositionIkParameters{});
+  Vector<double, 6> q0;
+  q0 << 0.0, 0.05, -0.35, 0.7, -0.35, -0.05;
+  auto ws = leg.makeWorkspace();
+  const Eigen::Vector3d target = leg.tipPosition(q0, ws);
+  const auto res = solver.solve(target, q0, ws);
+  CHECK(res.converged);
+  CHECK(res.iterations == 0);
+  leg.computeJacobian(q0, ws);
+  const Eigen::Matrix<double, 3, 6> j = ws.jacobian().topRows<3>();
+  // w = sqrt(det(J J^T)) of eq. 19, by hand.
+  CHECK(res.manipulability == Approx(std::sqrt((j * j.transpose()).determinant())).epsilon(1e-12));
+  CHECK(res.manipulability > 0.0);
+}
+
 TEST_CASE("Position IK parameters and inputs are validated", "[kinematics][ik]") {
   PositionIkParameters bad;
   bad.maxIterations = 0;

@@ -136,15 +136,14 @@ class PositionIkSolver {
     JointVector start = q0;
     Result best = solveFrom(goal, start, ws);
     int iterations = best.iterations;
-    for (int k = 1; k <= params_.restarts && !best.converged &&
-                    best.reason != IkStopReason::Unreachable;
+    for (int k = 1;
+         k <= params_.restarts && !best.converged && best.reason != IkStopReason::Unreachable;
          ++k) {
       // Golden-ratio fractions of each joint's range: a different,
       // well-spread start for every attempt and joint.
       for (Index i = 0; i < chain_.dofs(); ++i) {
-        const double f = std::fmod(0.5 + 0.6180339887498949 * double(k) +
-                                       0.41421356237309515 * double(i * k),
-                                   1.0);
+        const double f = std::fmod(
+            0.5 + 0.6180339887498949 * double(k) + 0.41421356237309515 * double(i * k), 1.0);
         start[i] = chain_.lowerLimits()[i] +
                    Scalar(0.05 + 0.9 * f) * (chain_.upperLimits()[i] - chain_.lowerLimits()[i]);
       }
@@ -218,6 +217,10 @@ class PositionIkSolver {
         res.reason = IkStopReason::Stalled;
         return res;
       }
+    }
+    if (res.iterations == 0) {  // q0 already met the target: w at q0
+      chain_.computeJacobian(res.q, ws);
+      res.manipulability = Inverse::manipulability(ws.jacobian().template topRows<3>());
     }
     res.converged = true;
     res.reason = IkStopReason::Converged;
