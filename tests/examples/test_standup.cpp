@@ -928,6 +928,7 @@ TEST_CASE("StandUpTask: a push on the trunk while standing changes the trial, no
   still.startAngles = {0.0, 0.0, -0.04};
   still.startHipX = 0.05;
   still.trialSeconds = 1.5;
+  still.balanceSeconds = 1.0;
   StandUpParams pushed = still;
   pushed.pushForce = 20.0;
   pushed.pushStart = 0.5;
