@@ -61,13 +61,15 @@ std::string mjcf(const PlantBlueprint& bp, const SagittalHumanoidOptions& o) {
       double motors = 1.0;
       for (const auto& s : bp.servos)
         if (s.body == i) motors = s.motors;
-      x << "<joint name='" << b.name << "' type='hinge' pos='" << b.bodyFrame.translation().transpose()
-        << "' axis='" << b.bodyFrame.linear().col(2).transpose() << "' armature='"
-        << p.armature * motors << "'/>\n";
+      x << "<joint name='" << b.name << "' type='hinge' pos='"
+        << b.bodyFrame.translation().transpose() << "' axis='"
+        << b.bodyFrame.linear().col(2).transpose() << "' armature='" << p.armature * motors
+        << "'/>\n";
     }
     for (const auto& s : bp.spheres)
       if (s.body == i)
-        x << "<geom type='sphere' pos='" << s.station.transpose() << "' size='" << s.radius << "'/>\n";
+        x << "<geom type='sphere' pos='" << s.station.transpose() << "' size='" << s.radius
+          << "'/>\n";
     for (std::size_t k = 0; k < bp.bodies.size(); ++k)
       if (bp.bodies[k].parent == i) self(self, static_cast<Index>(k));
     x << "</body>\n";
@@ -196,7 +198,8 @@ int main(int argc, char** argv) try {
   std::ofstream(path) << mjcf(sim.blueprint(), o);
   const auto l0 = std::chrono::steady_clock::now();
   MujocoSagittal mj(sim, path);
-  std::printf("MuJoCo %s: model built and settled in %.1f ms (MJCF written to %s)\n", mj_versionString(),
+  std::printf("MuJoCo %s: model built and settled in %.1f ms (MJCF written to %s)\n",
+              mj_versionString(),
               1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - l0).count(),
               path.c_str());
   const Eigen::Vector3d seated = o.initialAngles;
@@ -209,15 +212,24 @@ int main(int argc, char** argv) try {
       if (k == 0) t = seated;
       std::uniform_real_distribution<double> u(-0.02, 0.02);
       for (int i = 0; i < 3; ++i)
-        t[i] = std::clamp(std::clamp(t[i] + u(rng), seated[i] - 0.5, seated[i] + 0.5), lo[i], hi[i]);
+        t[i] =
+            std::clamp(std::clamp(t[i] + u(rng), seated[i] - 0.5, seated[i] + 0.5), lo[i], hi[i]);
       (void)plant.setTargets(t);
     };
   };
   const auto stand = [&](int k, auto& p) { p.setTargets(standUpTarget(k, seated)); };
 
-  struct Row { const char* name; double s, m; };
+  struct Row {
+    const char* name;
+    double s, m;
+  };
   Row rows[4];
-  rows[0] = {"hold", rtf(sim, trials, 1000, [&](int k, SagittalHumanoid& p) { (void)k; (void)p.setTargets(seated); }),
+  rows[0] = {"hold",
+             rtf(sim, trials, 1000,
+                 [&](int k, SagittalHumanoid& p) {
+                   (void)k;
+                   (void)p.setTargets(seated);
+                 }),
              rtf(mj, trials, 1000, hold)};
   {
     auto ws = walk();
@@ -225,26 +237,35 @@ int main(int argc, char** argv) try {
     rows[1] = {"random walk", rtf(sim, trials, 1000, [&](int k, SagittalHumanoid& p) { ws(k, p); }),
                rtf(mj, trials, 1000, [&](int k, MujocoSagittal& p) { wm(k, p); })};
   }
-  rows[2] = {"push", rtf(sim, trials, 500, [&](int k, SagittalHumanoid& p) {
-               if (k == 100) p.setPush(0, head, Eigen::Vector3d(30, 0, 0));
-               if (k == 130) p.clearPush();
-               (void)p.setTargets(seated);
-             }),
+  rows[2] = {"push",
+             rtf(sim, trials, 500,
+                 [&](int k, SagittalHumanoid& p) {
+                   if (k == 100) p.setPush(0, head, Eigen::Vector3d(30, 0, 0));
+                   if (k == 130) p.clearPush();
+                   (void)p.setTargets(seated);
+                 }),
              rtf(mj, trials, 500, [&](int k, MujocoSagittal& p) {
                if (k == 100) p.setPush(head, Eigen::Vector3d(30, 0, 0));
                if (k == 130) p.setPush(head, Eigen::Vector3d::Zero());
                p.setTargets(seated);
              })};
   const SagittalObservation so = sim.observe();
-  std::printf("push end (5 s): Simbody hip x %.4f z %.4f pitch %.4f | MuJoCo trunk x %.4f z %.4f pitch %.4f\n",
-              so.hip.x(), so.hip.y(), so.trunkPitch, mj.hipX(), mj.hipZ(), mj.pitch());
-  rows[3] = {"scripted stand-up", rtf(sim, trials, 500, [&](int k, SagittalHumanoid& p) { (void)p.setTargets(standUpTarget(k, seated)); }),
+  std::printf(
+      "push end (5 s): Simbody hip x %.4f z %.4f pitch %.4f | MuJoCo trunk x %.4f z %.4f pitch "
+      "%.4f\n",
+      so.hip.x(), so.hip.y(), so.trunkPitch, mj.hipX(), mj.hipZ(), mj.pitch());
+  rows[3] = {"scripted stand-up",
+             rtf(sim, trials, 500,
+                 [&](int k, SagittalHumanoid& p) { (void)p.setTargets(standUpTarget(k, seated)); }),
              rtf(mj, trials, 500, stand)};
   const SagittalObservation st = sim.observe();
-  std::printf("stand-up end (5 s): Simbody hip x %.4f z %.4f pitch %.4f | MuJoCo trunk x %.4f z %.4f pitch %.4f\n",
-              st.hip.x(), st.hip.y(), st.trunkPitch, mj.hipX(), mj.hipZ(), mj.pitch());
+  std::printf(
+      "stand-up end (5 s): Simbody hip x %.4f z %.4f pitch %.4f | MuJoCo trunk x %.4f z %.4f pitch "
+      "%.4f\n",
+      st.hip.x(), st.hip.y(), st.trunkPitch, mj.hipX(), mj.hipZ(), mj.pitch());
   for (const Row& r : rows)
-    std::printf("%-18s Simbody RTF %7.1f  MuJoCo RTF %7.1f  Simbody/MuJoCo %.2f\n", r.name, r.s, r.m, r.s / r.m);
+    std::printf("%-18s Simbody RTF %7.1f  MuJoCo RTF %7.1f  Simbody/MuJoCo %.2f\n", r.name, r.s,
+                r.m, r.s / r.m);
   return 0;
 } catch (const std::exception& e) {
   std::fprintf(stderr, "bench_mujoco: %s\n", e.what());

@@ -36,7 +36,7 @@ void bmEvaluate(benchmark::State& bm, aegsbfn::Index dim) {
   for (aegsbfn::Index i = 0; i < units; ++i) {
     for (aegsbfn::Index k = 0; k < dim; ++k) c(k) = Scalar(rng.uniform(-2.0, 2.0));
     const auto index = net.addUnit(c);
-    for (int j = 0; j < kOutDim; ++j) net.weights(*index)(j) = Scalar(rng.uniform(-1.0, 1.0));
+    for (int j = 0; j < kOutDim; ++j) net.weights (*index)(j) = Scalar(rng.uniform(-1.0, 1.0));
   }
   std::vector<typename Net::StateVector> states;
   for (int s = 0; s < 64; ++s) {
@@ -55,9 +55,9 @@ void bmEvaluate(benchmark::State& bm, aegsbfn::Index dim) {
   bm.SetItemsProcessed(bm.iterations());
   // ns per unit-dimension = 1e9 / (rate * N * StateDim); reported as a counter.
   bm.counters["unitDims"] = double(units * dim);
-  bm.counters["nsPerUnitDim"] = benchmark::Counter(
-      double(units * dim), benchmark::Counter::kIsIterationInvariantRate |
-                               benchmark::Counter::kInvert);
+  bm.counters["nsPerUnitDim"] =
+      benchmark::Counter(double(units * dim), benchmark::Counter::kIsIterationInvariantRate |
+                                                  benchmark::Counter::kInvert);
 }
 
 template <int StateDimT, class Scalar>

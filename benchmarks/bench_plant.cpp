@@ -12,10 +12,10 @@
 #include <random>
 #include <utility>
 
+#include "../examples/stamping/stamping_task.hpp"
 #include "aegsbfn/simbody/humanoid_plant.hpp"
 #include "aegsbfn/simbody/sagittal_humanoid.hpp"
 #include "aegsbfn/simbody/urdf_reader.hpp"
-#include "../examples/stamping/stamping_task.hpp"
 
 using namespace aegsbfn;
 
@@ -52,8 +52,8 @@ Result timeTrials(Plant& plant, int trials, int n, Policy&& policy) {
 }
 
 void print(const char* name, const Result& r) {
-  std::printf("%-44s RTF %7.1f  steps %6d  realizations %6d  base x %.4f z %.4f pitch %.4f\n",
-              name, r.rtf, r.steps, r.realizations, r.base[0], r.base[2], r.base[4]);
+  std::printf("%-44s RTF %7.1f  steps %6d  realizations %6d  base x %.4f z %.4f pitch %.4f\n", name,
+              r.rtf, r.steps, r.realizations, r.base[0], r.base[2], r.base[4]);
 }
 
 /// The plant's defaults (SagittalHumanoidOptions) with one lever changed;
@@ -122,25 +122,29 @@ int main(int argc, char** argv) try {
     SagittalHumanoid plant(model, sagittalOptions(v));
     const Eigen::Vector3d seated = plant.sagittalOptions().initialAngles;
     std::printf("-- sagittal %s\n", v.name);
-    print("  hold (constant targets)", timeTrials(plant, trials, 1000, [&](int, auto& p) { (void)p.setTargets(seated); }));
+    print("  hold (constant targets)",
+          timeTrials(plant, trials, 1000, [&](int, auto& p) { (void)p.setTargets(seated); }));
     std::mt19937_64 rng(1);
     Eigen::Vector3d t = seated;
     const Eigen::VectorXd lo = plant.lowerLimits(), hi = plant.upperLimits();
-    print("  random walk +-0.02 rad/step within +-0.5", timeTrials(plant, trials, 1000, [&](int k, auto& p) {
-      if (k == 0) t = seated;
-      std::uniform_real_distribution<double> u(-0.02, 0.02);
-      for (int i = 0; i < 3; ++i)
-        t[i] = std::clamp(std::clamp(t[i] + u(rng), seated[i] - 0.5, seated[i] + 0.5), lo[i], hi[i]);
-      (void)p.setTargets(t);
-    }));
-    print("  push 30 N at the head, 1.0-1.3 s", timeTrials(plant, trials, 1000, [&](int k, auto& p) {
-      if (k == 100) p.setPush(0, Eigen::Vector3d(0, 0, 0.2125), Eigen::Vector3d(30, 0, 0));
-      if (k == 130) p.clearPush();
-      (void)p.setTargets(seated);
-    }));
+    print("  random walk +-0.02 rad/step within +-0.5",
+          timeTrials(plant, trials, 1000, [&](int k, auto& p) {
+            if (k == 0) t = seated;
+            std::uniform_real_distribution<double> u(-0.02, 0.02);
+            for (int i = 0; i < 3; ++i)
+              t[i] = std::clamp(std::clamp(t[i] + u(rng), seated[i] - 0.5, seated[i] + 0.5), lo[i],
+                                hi[i]);
+            (void)p.setTargets(t);
+          }));
+    print("  push 30 N at the head, 1.0-1.3 s",
+          timeTrials(plant, trials, 1000, [&](int k, auto& p) {
+            if (k == 100) p.setPush(0, Eigen::Vector3d(0, 0, 0.2125), Eigen::Vector3d(30, 0, 0));
+            if (k == 130) p.clearPush();
+            (void)p.setTargets(seated);
+          }));
     print("  scripted stand-up (5 s)", timeTrials(plant, trials, 500, [&](int k, auto& p) {
-      (void)p.setTargets(standUpTarget(k, seated));
-    }));
+            (void)p.setTargets(standUpTarget(k, seated));
+          }));
   }
 
   // ---- accuracy: candidates vs a 1e-5 RK-Merson reference (push and stand-up)
@@ -149,13 +153,15 @@ int main(int argc, char** argv) try {
         {"SE-Euler2 3e-2 (default)"},
         {.name = "SE-Euler2 5e-2", .acc = 5e-2},
     };
-    SagittalHumanoid ref(model, sagittalOptions(Variant{.name = "reference", .integ = rkm, .acc = 1e-5}));
+    SagittalHumanoid ref(model,
+                         sagittalOptions(Variant{.name = "reference", .integ = rkm, .acc = 1e-5}));
     // End hip (x, z) and trunk pitch after 5 s of scenario 0 (push) or 1 (stand-up).
     const auto run = [&](SagittalHumanoid& p, int scenario) {
       (void)p.reset();
       const Eigen::Vector3d seated = p.sagittalOptions().initialAngles;
       for (int k = 0; k < 500; ++k) {
-        if (scenario == 0 && k == 100) p.setPush(0, Eigen::Vector3d(0, 0, 0.2125), Eigen::Vector3d(30, 0, 0));
+        if (scenario == 0 && k == 100)
+          p.setPush(0, Eigen::Vector3d(0, 0, 0.2125), Eigen::Vector3d(30, 0, 0));
         if (scenario == 0 && k == 130) p.clearPush();
         (void)p.setTargets(scenario == 0 ? seated : standUpTarget(k, seated));
         (void)p.advance();
@@ -169,9 +175,11 @@ int main(int argc, char** argv) try {
       for (int scenario = 0; scenario < 2; ++scenario) {
         const auto [hip, pitch] = run(p, scenario);
         const auto& [rhip, rpitch] = refEnd[scenario];
-        std::printf("accuracy %-9s %-22s vs RKM 1e-5: end hip %.4f,%.4f vs %.4f,%.4f m (|d| %.2e m), pitch %.4f vs %.4f rad\n",
-                    scenario == 0 ? "push" : "stand-up", v.name, hip.x(), hip.y(), rhip.x(), rhip.y(),
-                    (hip - rhip).norm(), pitch, rpitch);
+        std::printf(
+            "accuracy %-9s %-22s vs RKM 1e-5: end hip %.4f,%.4f vs %.4f,%.4f m (|d| %.2e m), pitch "
+            "%.4f vs %.4f rad\n",
+            scenario == 0 ? "push" : "stand-up", v.name, hip.x(), hip.y(), rhip.x(), rhip.y(),
+            (hip - rhip).norm(), pitch, rpitch);
       }
     }
   }
@@ -186,29 +194,36 @@ int main(int argc, char** argv) try {
     HumanoidPlant plant(model, ho);
     Eigen::VectorXd q0;
     plant.targets(q0);
-    std::printf("-- 3-D 20 DOF, vt 0.05, %s\n",
-                before ? "before: SE-Euler2 1e-2, no armature" : "default: SE-Euler2 3e-2, armature 2.5e-3");
-    print("  stand (constant targets)", timeTrials(plant, trials, 1000, [&](int, auto& p) { (void)p.setTargets(q0); }));
+    std::printf("-- 3-D 20 DOF, vt 0.05, %s\n", before
+                                                    ? "before: SE-Euler2 1e-2, no armature"
+                                                    : "default: SE-Euler2 3e-2, armature 2.5e-3");
+    print("  stand (constant targets)",
+          timeTrials(plant, trials, 1000, [&](int, auto& p) { (void)p.setTargets(q0); }));
     Eigen::VectorXd q = q0;
     const Eigen::VectorXd lo = plant.lowerLimits(), hi = plant.upperLimits();
-    print("  sway: hip/ankle roll +-0.04 rad at 0.5 Hz", timeTrials(plant, trials, 1000, [&](int k, auto& p) {
-      const double s = 0.04 * std::sin(2 * 3.141592653589793 * 0.5 * (k + 1) * 0.01);
-      q = q0;
-      for (Index i = 0; i < p.numJoints(); ++i) {
-        const std::string& n = p.jointNames()[static_cast<std::size_t>(i)];
-        if (n.find("hip_roll") != std::string::npos) q[i] = std::clamp(q0[i] + s, lo[i], hi[i]);
-        if (n.find("ankle_roll") != std::string::npos) q[i] = std::clamp(q0[i] - s, lo[i], hi[i]);
-      }
-      (void)p.setTargets(q);
-    }));
+    print("  sway: hip/ankle roll +-0.04 rad at 0.5 Hz",
+          timeTrials(plant, trials, 1000, [&](int k, auto& p) {
+            const double s = 0.04 * std::sin(2 * 3.141592653589793 * 0.5 * (k + 1) * 0.01);
+            q = q0;
+            for (Index i = 0; i < p.numJoints(); ++i) {
+              const std::string& n = p.jointNames()[static_cast<std::size_t>(i)];
+              if (n.find("hip_roll") != std::string::npos)
+                q[i] = std::clamp(q0[i] + s, lo[i], hi[i]);
+              if (n.find("ankle_roll") != std::string::npos)
+                q[i] = std::clamp(q0[i] - s, lo[i], hi[i]);
+            }
+            (void)p.setTargets(q);
+          }));
     std::mt19937_64 rng(2);
-    print("  random walk +-0.005 rad/step within +-0.05", timeTrials(plant, trials, 1000, [&](int k, auto& p) {
-      if (k == 0) q = q0;
-      std::uniform_real_distribution<double> u(-0.005, 0.005);
-      for (Index i = 0; i < q.size(); ++i)
-        q[i] = std::clamp(std::clamp(q[i] + u(rng), q0[i] - 0.05, q0[i] + 0.05), lo[i], hi[i]);
-      (void)p.setTargets(q);
-    }));
+    print("  random walk +-0.005 rad/step within +-0.05",
+          timeTrials(plant, trials, 1000, [&](int k, auto& p) {
+            if (k == 0) q = q0;
+            std::uniform_real_distribution<double> u(-0.005, 0.005);
+            for (Index i = 0; i < q.size(); ++i)
+              q[i] =
+                  std::clamp(std::clamp(q[i] + u(rng), q0[i] - 0.05, q0[i] + 0.05), lo[i], hi[i]);
+            (void)p.setTargets(q);
+          }));
   }
   // ---- 3-D 20 DOF stamping: StampingTask's scripted baseline (IK of both
   // legs and the plant step, 1790 steps = 17.9 s per trial)

@@ -58,18 +58,18 @@ class Maze {
   };
 
   struct Params {
-    double size = 10.0;         ///< side of the square world, m
-    double startX = 1.0;        ///< m
-    double startY = 5.0;        ///< m
-    double startNoise = 0.25;   ///< start ~ (startX, startY) + U[-this, this]^2, m
-    double goalX = 9.0;         ///< m
-    double goalY = 5.0;         ///< m
-    double goalRadius = 0.75;   ///< m
-    double goalReward = 1.0;    ///< reward of the step that enters the goal
-    double distanceScale = 0.1; ///< per-step reward is -distanceScale * |p - goal|
-    double maxSpeed = 1.0;      ///< m/s per component
-    double dt = 0.1;            ///< s
-    int maxSteps = 400;         ///< steps per trial (truncation)
+    double size = 10.0;          ///< side of the square world, m
+    double startX = 1.0;         ///< m
+    double startY = 5.0;         ///< m
+    double startNoise = 0.25;    ///< start ~ (startX, startY) + U[-this, this]^2, m
+    double goalX = 9.0;          ///< m
+    double goalY = 5.0;          ///< m
+    double goalRadius = 0.75;    ///< m
+    double goalReward = 1.0;     ///< reward of the step that enters the goal
+    double distanceScale = 0.1;  ///< per-step reward is -distanceScale * |p - goal|
+    double maxSpeed = 1.0;       ///< m/s per component
+    double dt = 0.1;             ///< s
+    int maxSteps = 400;          ///< steps per trial (truncation)
     std::vector<Wall> walls = defaultWalls();
   };
 
@@ -104,8 +104,8 @@ class Maze {
             std::isfinite(w.y1)))
         problems.add("wall ", i, " has a non-finite coordinate");
       else if (!(w.x0 == w.x1 || w.y0 == w.y1))
-        problems.add("wall ", i, " must be horizontal or vertical, got (", w.x0, ", ", w.y0,
-                     ")-(", w.x1, ", ", w.y1, ")");
+        problems.add("wall ", i, " must be horizontal or vertical, got (", w.x0, ", ", w.y0, ")-(",
+                     w.x1, ", ", w.y1, ")");
     }
     problems.throwIfAny();
   }

@@ -40,20 +40,20 @@ class SwingUp {
   using Action = Vector<double, 1>;  ///< torque u in N m (clipped to +-uMax)
 
   struct Params {
-    double m = 1.0;              ///< kg
-    double l = 1.0;              ///< m
-    double g = 9.8;              ///< m/s^2
-    double mu = 0.01;            ///< viscous friction, N m s/rad
-    double uMax = 5.0;           ///< N m
-    double dt = 0.02;            ///< control period, s
-    int substeps = 1;            ///< RK4 sub-steps per control period
-    double trialSeconds = 20.0;  ///< trial length, s
+    double m = 1.0;                                ///< kg
+    double l = 1.0;                                ///< m
+    double g = 9.8;                                ///< m/s^2
+    double mu = 0.01;                              ///< viscous friction, N m s/rad
+    double uMax = 5.0;                             ///< N m
+    double dt = 0.02;                              ///< control period, s
+    int substeps = 1;                              ///< RK4 sub-steps per control period
+    double trialSeconds = 20.0;                    ///< trial length, s
     double successSeconds = 10.0;                  ///< upright time needed for success, s
     double uprightAngle = std::numbers::pi / 4.0;  ///< |theta| below this counts as upright, rad
     double overRotationAngle = 5.0 * std::numbers::pi;  ///< |unwrapped theta| limit, rad (0: off)
     double overRotationReward = -50.0;                  ///< reward of the failing step
-    bool startHangingDown = false;  ///< false: Doya's theta ~ U[-pi, pi]
-    double startNoise = 0.05;       ///< rad, for startHangingDown
+    bool startHangingDown = false;                      ///< false: Doya's theta ~ U[-pi, pi]
+    double startNoise = 0.05;                           ///< rad, for startHangingDown
   };
 
   SwingUp() : SwingUp(Params{}) {}

@@ -132,18 +132,18 @@ struct AgentConfig {
   /// Opt-in actor eligibility trace, decay gamma * actorLambda per step, in
   /// [0, 1]; 0: none, eq. 4 as the paper has it (ActorCriticParams::actorLambda).
   double actorLambda = 0.0;
-  double dt = 0.01;     ///< control period, s (eq. 7); the task's step
-  std::vector<double> uMax{1.0};          ///< action bound per dimension (eq. 1)
-  std::vector<double> actorShape{1.0};    ///< diagonal of the actor's M (eq. 9)
-  std::vector<double> criticShape{1.0};   ///< diagonal of the critic's M (eq. 9)
-  double deltaMax = 0.5;  ///< eq. 10
-  double aMin = 0.4;      ///< eq. 10
-  double tAdd = 1.0;      ///< eq. 11, s
-  double eta = 0.9;       ///< eq. 13
-  double xiMax = 5.0;     ///< eq. 12
-  double tErase = 3.0;    ///< eq. 12, s
+  double dt = 0.01;                      ///< control period, s (eq. 7); the task's step
+  std::vector<double> uMax{1.0};         ///< action bound per dimension (eq. 1)
+  std::vector<double> actorShape{1.0};   ///< diagonal of the actor's M (eq. 9)
+  std::vector<double> criticShape{1.0};  ///< diagonal of the critic's M (eq. 9)
+  double deltaMax = 0.5;                 ///< eq. 10
+  double aMin = 0.4;                     ///< eq. 10
+  double tAdd = 1.0;                     ///< eq. 11, s
+  double eta = 0.9;                      ///< eq. 13
+  double xiMax = 5.0;                    ///< eq. 12
+  double tErase = 3.0;                   ///< eq. 12, s
   std::int64_t maxUnits = 5000;
-  std::vector<double> gridLower{0.0};   ///< --growth none: fixed grid of units
+  std::vector<double> gridLower{0.0};  ///< --growth none: fixed grid of units
   std::vector<double> gridUpper{1.0};
   std::vector<double> gridCounts{5.0};
 
@@ -164,7 +164,8 @@ struct AgentConfig {
     t.add("agent.t_add", &tAdd, "AE: no allocation for T_add s after an elimination (eq. 11)");
     t.add("agent.eta", &eta, "AE: decay eta of the activation trace xi (eq. 13)");
     t.add("agent.xi_max", &xiMax, "AE: activation-trace threshold xi_max (eq. 12)");
-    t.add("agent.t_erase", &tErase, "AE: minimum unit age T_erase in s before elimination (eq. 12)");
+    t.add("agent.t_erase", &tErase,
+          "AE: minimum unit age T_erase in s before elimination (eq. 12)");
     t.add("agent.max_units", &maxUnits, "cap on the units of each network");
     t.add("agent.grid_lower", &gridLower, "--growth none: lower corner of the fixed grid of units");
     t.add("agent.grid_upper", &gridUpper, "--growth none: upper corner of the fixed grid of units");
@@ -255,7 +256,8 @@ void placeFixedGrid(Net& net, const AgentConfig& c) {
   }
   try {
     const Eigen::VectorXd lower = toVector(c.gridLower), upper = toVector(c.gridUpper);
-    placeGrid(net, Eigen::Ref<const Eigen::VectorXd>(lower), Eigen::Ref<const Eigen::VectorXd>(upper), counts);
+    placeGrid(net, Eigen::Ref<const Eigen::VectorXd>(lower),
+              Eigen::Ref<const Eigen::VectorXd>(upper), counts);
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("agent.grid_*: ") + e.what());
   }
@@ -286,9 +288,9 @@ AgentFor<Setup, AG, CG> makeAgent(const Setup& setup, const AgentConfig& c, std:
 
 /// Checkpoint and resume settings (--checkpoint-every, --resume).
 struct CheckpointConfig {
-  std::int64_t every = 0;            ///< trials between checkpoints (0: only the last)
-  std::optional<std::string> resume; ///< checkpoint file to continue from
-  bool extendTrials = false;         ///< --extend-trials: a resume may change run.trials
+  std::int64_t every = 0;             ///< trials between checkpoints (0: only the last)
+  std::optional<std::string> resume;  ///< checkpoint file to continue from
+  bool extendTrials = false;          ///< --extend-trials: a resume may change run.trials
   /// --eval-every: trials between greedy evaluations during learning (0: none),
   /// each of max(1, run.eval) episodes, into evaluations.csv; the best one's
   /// agent is kept as checkpoints/checkpoint-best.aegc.
@@ -329,7 +331,7 @@ inline constexpr double kMaxStepsPerTrial = 1e6;
 inline void checkTrialLength(const ParameterTable& table, double agentDt) {
   auto number = [](double v) {  // whole numbers in digits, not "1e+12"
     return v == std::floor(v) && std::abs(v) < 1e18 ? std::to_string(static_cast<long long>(v))
-                                                     : io::formatNumber(v);
+                                                    : io::formatNumber(v);
   };
   if (const auto* e = table.find("task.trial_seconds"); e && agentDt > 0.0) {
     if (const auto* const* seconds = std::get_if<double*>(&e->target)) {
@@ -359,8 +361,7 @@ namespace detail {
 
 template <class Setup, class AG, class CG>
 int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
-            const std::optional<std::string>& outDir, bool progress,
-            const CheckpointConfig& ckpt) {
+            const std::optional<std::string>& outDir, bool progress, const CheckpointConfig& ckpt) {
   using Agent = AgentFor<Setup, AG, CG>;
   // Validation: everything is built and checked before anything is written.
   checkTrialLength(table, setup.agent.dt);
@@ -375,7 +376,8 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
   note.emplace(Setup::program, "building the agent (agent.*, noise.*)");
   Agent agent = makeAgent<Setup, AG, CG>(setup, setup.agent, run.seed);
   note.reset();
-  if (run.trials < 0) throw UsageError("run.trials must be >= 0, got " + std::to_string(run.trials));
+  if (run.trials < 0)
+    throw UsageError("run.trials must be >= 0, got " + std::to_string(run.trials));
   if (run.evalEpisodes < 0)
     throw UsageError("run.eval must be >= 0, got " + std::to_string(run.evalEpisodes));
   if (ckpt.every < 0)
@@ -383,7 +385,8 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
   if (ckpt.resume && !outDir)
     throw UsageError("--resume needs --out, the folder of the run to continue");
   if (ckpt.extendTrials && !ckpt.resume)
-    throw UsageError("--extend-trials needs --resume (it changes run.trials of a run it continues)");
+    throw UsageError(
+        "--extend-trials needs --resume (it changes run.trials of a run it continues)");
 
   const std::string taskName = [&] {
     if constexpr (requires { task.name(); })
@@ -508,7 +511,9 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
     if constexpr (requires { setup.restoreRunCounters(info.counters); })
       setup.restoreRunCounters(info.counters);
   }
-  if constexpr (requires { setup.beforeTraining(agent, task, std::optional<std::filesystem::path>{}); }) {
+  if constexpr (requires {
+                  setup.beforeTraining(agent, task, std::optional<std::filesystem::path>{});
+                }) {
     const std::optional<int> status = setup.beforeTraining(
         agent, task, outDir ? std::optional<std::filesystem::path>(out) : std::nullopt);
     if (status) return *status;
@@ -547,7 +552,8 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
   double bestRate = -1.0, bestReturn = -std::numeric_limits<double>::infinity();
   std::optional<std::uint64_t> bestTrial;
   std::int64_t evaluationsRun = 0;
-  if (outDir && ckpt.evalEvery > 0 && ckpt.resume && std::filesystem::exists(out / "evaluations.csv")) {
+  if (outDir && ckpt.evalEvery > 0 && ckpt.resume &&
+      std::filesystem::exists(out / "evaluations.csv")) {
     std::ifstream lines(out / "evaluations.csv");
     std::string line;
     std::getline(lines, line);  // the header
@@ -573,9 +579,9 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
   ProgressDisplay display(std::int64_t(agent.counters().trials), run.trials, progress);
   auto saveCheckpoint = [&] {
     if (checkpoints)
-      checkpoints->save(agent.counters().trials,
-                        withRunIdentity(io::encodeAgentCheckpoint(agent, elapsed()), identity,
-                                        runCounters()));
+      checkpoints->save(
+          agent.counters().trials,
+          withRunIdentity(io::encodeAgentCheckpoint(agent, elapsed()), identity, runCounters()));
   };
   auto evaluateNow = [&](std::uint64_t trial) {
     const EvalResult e =
@@ -586,14 +592,14 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
       bestReturn = e.meanReturn;
       bestTrial = trial;
       if (checkpoints)
-        checkpoints->saveBest(withRunIdentity(io::encodeAgentCheckpoint(agent, elapsed()),
-                                              identity, runCounters()));
+        checkpoints->saveBest(
+            withRunIdentity(io::encodeAgentCheckpoint(agent, elapsed()), identity, runCounters()));
     }
     ++evaluationsRun;
-    evaluations += std::to_string(agent.counters().steps) + "," + std::to_string(trial) +
-                   "," + io::formatNumber(e.meanReturn) + "," + io::formatNumber(e.stdReturn) +
-                   "," + io::formatNumber(e.meanLength) + "," + io::formatNumber(e.successRate()) +
-                   "," + std::to_string(e.episodes) + "," + (best ? "1" : "0") + "\n";
+    evaluations += std::to_string(agent.counters().steps) + "," + std::to_string(trial) + "," +
+                   io::formatNumber(e.meanReturn) + "," + io::formatNumber(e.stdReturn) + "," +
+                   io::formatNumber(e.meanLength) + "," + io::formatNumber(e.successRate()) + "," +
+                   std::to_string(e.episodes) + "," + (best ? "1" : "0") + "\n";
     if (outDir) writeTextAtomically(out / "evaluations.csv", evaluations);
   };
   auto onTrial = [&](const TrialStats& s) {
@@ -616,7 +622,9 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
       row.eliminations = s.eliminations;
       monitor->write(row);
     }
-    if constexpr (requires { setup.afterTrial(agent, task, s, std::optional<std::filesystem::path>{}); })
+    if constexpr (requires {
+                    setup.afterTrial(agent, task, s, std::optional<std::filesystem::path>{});
+                  })
       setup.afterTrial(agent, task, s,
                        outDir ? std::optional<std::filesystem::path>(out) : std::nullopt);
     if (ckpt.every > 0 && (s.trial + 1) % std::uint64_t(ckpt.every) == 0 &&
@@ -771,8 +779,8 @@ int runLearningProgram(int argc, char** argv, Setup setup = {}) {
       return detail::runWith<Setup, AeGsbfnGrowth, AeGsbfnGrowth>(setup, table, run, outDir,
                                                                   progress, ckpt);
     if (run.growth == "a")
-      return detail::runWith<Setup, AGsbfnGrowth, AGsbfnGrowth>(setup, table, run, outDir,
-                                                                progress, ckpt);
+      return detail::runWith<Setup, AGsbfnGrowth, AGsbfnGrowth>(setup, table, run, outDir, progress,
+                                                                ckpt);
     return detail::runWith<Setup, NoGrowth, NoGrowth>(setup, table, run, outDir, progress, ckpt);
   } catch (const UsageError& e) {
     std::cerr << Setup::program << ": " << e.what() << "\n";

@@ -23,7 +23,9 @@ namespace {
 
 using Net = aegsbfn::GaussianSoftmaxNetwork<2, 1>;
 
-double target(const Net::StateVector& s) { return std::sin(s(0)) * std::cos(s(1)); }
+double target(const Net::StateVector& s) {
+  return std::sin(s(0)) * std::cos(s(1));
+}
 
 double rmsOnGrid(const Net& net, Net::Workspace& ws) {
   double sum = 0.0;

@@ -46,7 +46,8 @@ std::vector<unsigned> parseSeeds(const std::string& text) {
         for (unsigned s = a; s <= b; ++s) out.push_back(s);
       }
     } catch (const std::exception&) {
-      throw std::invalid_argument("--seeds: expected a list like 0-19 or 1,4,7-9, got '" + text + "'");
+      throw std::invalid_argument("--seeds: expected a list like 0-19 or 1,4,7-9, got '" + text +
+                                  "'");
     }
   }
   if (out.empty()) throw std::invalid_argument("--seeds: no seed in '" + text + "'");
@@ -70,7 +71,9 @@ int main(int argc, char** argv) {
   app.add_option("--seeds", seedsText, "seeds, e.g. 0-19 or 1,4,7-9")->capture_default_str();
   app.add_option("--methods", methodsText, "comma-separated --growth values (ae, a, none)")
       ->capture_default_str();
-  app.add_option("--jobs", jobs, "runs at the same time")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--jobs", jobs, "runs at the same time")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--out", out, "root folder: OUT/<method>/seed-NNN")->capture_default_str();
   app.add_option("extra", extra, "arguments after -- are passed to every aegsbfn-standup run");
   try {
@@ -110,7 +113,8 @@ int main(int argc, char** argv) {
         std::cout << "skip " << dir.string() << " (done)\n";
         continue;
       }
-      if (fs::exists(dir)) fs::rename(dir, dir.string() + ".incomplete-" + std::to_string(::getpid()));
+      if (fs::exists(dir))
+        fs::rename(dir, dir.string() + ".incomplete-" + std::to_string(::getpid()));
       pending.push_back({m, s, dir});
     }
 
@@ -121,8 +125,8 @@ int main(int argc, char** argv) {
     while (next < pending.size() && int(running.size()) < jobs) {
       const Run& r = pending[next++];
       fs::create_directories(r.dir.parent_path());
-      std::vector<std::string> args{exe.string(), "--growth", r.method, "--seed", std::to_string(r.seed),
-                                    "--out", r.dir.string()};
+      std::vector<std::string> args{exe.string(),           "--growth", r.method,      "--seed",
+                                    std::to_string(r.seed), "--out",    r.dir.string()};
       args.insert(args.end(), extra.begin(), extra.end());
       const std::string log = r.dir.string() + ".log";
       const pid_t pid = ::fork();
@@ -153,6 +157,7 @@ int main(int argc, char** argv) {
     std::cout << (ok ? "done  " : "FAIL  ") << it->second.dir.string() << "\n" << std::flush;
     running.erase(it);
   }
-  std::cout << pending.size() - std::size_t(failures) << " of " << pending.size() << " runs finished\n";
+  std::cout << pending.size() - std::size_t(failures) << " of " << pending.size()
+            << " runs finished\n";
   return failures ? 1 : 0;
 }

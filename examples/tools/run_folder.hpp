@@ -47,7 +47,7 @@ struct RunFolder {
   bool hasSummary = false;
   std::optional<long> summaryFirstSuccess;  ///< first_success_trial of summary.json
   std::optional<double> evalMeanReturn;
-  std::optional<long> evalEpisodes, evalSuccesses;  ///< the final greedy evaluation's
+  std::optional<long> evalEpisodes, evalSuccesses;            ///< the final greedy evaluation's
   std::optional<long> perturbedEpisodes, perturbedSuccesses;  ///< perturbed-start evaluation's
   std::vector<std::filesystem::path> trajectories;  ///< trajectory*.csv, replay*.csv, sorted
 
@@ -177,10 +177,12 @@ namespace detail {
     if (const JsonValue* v = s.find("eval_mean_return"); v && v->isNumber())
       run.evalMeanReturn = v->number();
     for (const auto& [key, field] :
-         {std::pair{"eval_episodes", &run.evalEpisodes}, std::pair{"eval_successes", &run.evalSuccesses},
+         {std::pair{"eval_episodes", &run.evalEpisodes},
+          std::pair{"eval_successes", &run.evalSuccesses},
           std::pair{"perturbed_eval_episodes", &run.perturbedEpisodes},
           std::pair{"perturbed_eval_successes", &run.perturbedSuccesses}})
-      if (const JsonValue* v = s.find(key); v && v->isNumber()) *field = static_cast<long>(v->number());
+      if (const JsonValue* v = s.find(key); v && v->isNumber())
+        *field = static_cast<long>(v->number());
   }
   if (run.method.empty()) run.method = dir.parent_path().filename().string();
   if (!run.seed) run.seed = detail::digitsOf(dir.filename().string());

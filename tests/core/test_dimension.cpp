@@ -9,8 +9,7 @@ TEST_CASE("Fixed Dimension costs nothing and checks a runtime size", "[core][dim
   static_assert(sizeof(Dimension<8>) == 1, "a fixed dimension stores nothing");
   STATIC_REQUIRE(Dimension<8>::value() == 8);
   REQUIRE_NOTHROW(Dimension<8>(8, "state dimension"));
-  REQUIRE_THROWS_WITH(Dimension<8>(7, "state dimension"),
-                      "state dimension: expected 8, got 7");
+  REQUIRE_THROWS_WITH(Dimension<8>(7, "state dimension"), "state dimension: expected 8, got 7");
 }
 
 TEST_CASE("Dynamic Dimension stores and validates its size", "[core][dimension]") {

@@ -174,8 +174,10 @@ void checkResumeFromEveryCheckpoint(const std::string& exe, const std::string& a
 
 }  // namespace
 
-TEST_CASE("run identity: every parameter, the model files' content, the version; differences named",
-          "[programs][run-folder]") {
+TEST_CASE(
+    "run identity: every parameter, the model files' content, the version, and the differences "
+    "named",
+    "[programs][run-folder]") {
   ParameterTable table;
   double gamma = 0.9;
   std::uint64_t seed = 1;

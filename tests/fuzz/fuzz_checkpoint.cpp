@@ -1,5 +1,5 @@
-// libFuzzer harness for the checkpoint loader (io::decodeCheckpoint and the typed network/agent decoders).
-// What counts as a finding: fuzz_entry_points.hpp. Seeds: corpus/checkpoint/.
+// libFuzzer harness for the checkpoint loader (io::decodeCheckpoint and the typed network/agent
+// decoders). What counts as a finding: fuzz_entry_points.hpp. Seeds: corpus/checkpoint/.
 #include <cstddef>
 #include <cstdint>
 #include <span>

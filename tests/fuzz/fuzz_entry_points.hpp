@@ -37,6 +37,8 @@
 
 #include <unistd.h>
 
+#include "../io/agent_test_support.hpp"
+#include "../io/golden_models.hpp"
 #include "aegsbfn/core/types.hpp"
 #include "aegsbfn/io/agent_checkpoint.hpp"
 #include "aegsbfn/io/checkpoint_file.hpp"
@@ -45,8 +47,6 @@
 #include "aegsbfn/simbody/urdf_reader.hpp"
 #include "common/learning_program.hpp"
 #include "common/parameter_table.hpp"
-#include "../io/agent_test_support.hpp"
-#include "../io/golden_models.hpp"
 
 namespace aegsbfn::fuzz {
 
@@ -87,8 +87,8 @@ inline std::vector<std::uint8_t> withRepairedCrcs(std::span<const std::uint8_t> 
 inline void expectSource(const io::CheckpointError& e, const std::string& source,
                          const char* what) {
   if (e.source() != source)
-    throw FuzzFinding(concat(what, ": CheckpointError names source '", e.source(),
-                             "', expected '", source, "': ", e.what()));
+    throw FuzzFinding(concat(what, ": CheckpointError names source '", e.source(), "', expected '",
+                             source, "': ", e.what()));
 }
 
 template <class Net>
@@ -116,8 +116,8 @@ inline void tryAgent(std::span<const std::uint8_t> bytes, const std::string& sou
   } catch (const io::CheckpointError& e) {
     expectSource(e, source, "decodeAgentCheckpoint");
     if (io::checkpointCore(io::encodeAgentCheckpoint(agent)) != freshCore)
-      throw FuzzFinding(concat("decodeAgentCheckpoint changed the target before failing: ",
-                               e.what()));
+      throw FuzzFinding(
+          concat("decodeAgentCheckpoint changed the target before failing: ", e.what()));
     return;
   }
   const std::vector<std::uint8_t> again = io::encodeAgentCheckpoint(agent);
@@ -205,14 +205,15 @@ inline void urdfInput(std::span<const std::uint8_t> bytes) {
 inline void configInput(std::span<const std::uint8_t> bytes) {
   static const std::filesystem::path file = detail::configScratchFile();
   const std::string name = file.string();
-  detail::writeFile(file, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  detail::writeFile(file,
+                    std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
   detail::ConfigValues first;
   try {
     first.table.load(name);
   } catch (const std::runtime_error& e) {
     if (std::string_view(e.what()).substr(0, name.size()) != name)
-      throw FuzzFinding(concat("ParameterTable::load error does not start with the file name: ",
-                               e.what()));
+      throw FuzzFinding(
+          concat("ParameterTable::load error does not start with the file name: ", e.what()));
     return;
   }
   const std::string resolved = first.table.toYaml();

@@ -183,8 +183,8 @@ TEST_CASE("AllocationCriterion parameters are validated", "[growth][bad-input]")
                          std::invalid_argument,
                          Message("AGsbfnGrowth::Params: deltaMax must be finite and >= 0, got -1"));
   REQUIRE_THROWS_MATCHES(
-      AGsbfnGrowth({.allocation = {.deltaMax = std::numeric_limits<double>::infinity(),
-                                   .aMin = 1.0}}),
+      AGsbfnGrowth(
+          {.allocation = {.deltaMax = std::numeric_limits<double>::infinity(), .aMin = 1.0}}),
       std::invalid_argument,
       Message("AGsbfnGrowth::Params: deltaMax must be finite and >= 0, got inf; "
               "aMin must be in (0, 1), got 1"));
@@ -192,8 +192,8 @@ TEST_CASE("AllocationCriterion parameters are validated", "[growth][bad-input]")
                          std::invalid_argument,
                          Message("AGsbfnGrowth::Params: aMin must be in (0, 1), got 0"));
   REQUIRE_THROWS_MATCHES(
-      AGsbfnGrowth({.allocation = {.deltaMax = 0.5,
-                                   .aMin = std::numeric_limits<double>::quiet_NaN()}}),
+      AGsbfnGrowth(
+          {.allocation = {.deltaMax = 0.5, .aMin = std::numeric_limits<double>::quiet_NaN()}}),
       std::invalid_argument, Message("AGsbfnGrowth::Params: aMin must be in (0, 1), got nan"));
   const AGsbfnGrowth defaults;
   CHECK(defaults.params().allocation.deltaMax == 0.5);

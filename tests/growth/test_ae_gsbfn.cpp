@@ -180,8 +180,7 @@ TEST_CASE("the first allocations are not blocked by tau", "[growth][ae-gsbfn]") 
   CHECK_FALSE(h.step(Eigen::Vector2d(0, 50), std::numeric_limits<double>::quiet_NaN()).allocated);
 }
 
-TEST_CASE("at most one elimination per step, the unit with the largest xi",
-          "[growth][ae-gsbfn]") {
+TEST_CASE("at most one elimination per step, the unit with the largest xi", "[growth][ae-gsbfn]") {
   Harness<Net2> h(2, shortTimes());
   for (int i = 0; i < 4; ++i) h.net.addUnit(Eigen::Vector2d(i, 0));
   h.net.unitAgeSteps().setConstant(1000);

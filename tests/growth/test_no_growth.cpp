@@ -14,8 +14,7 @@ using Catch::Matchers::Message;
 TEST_CASE("placeGrid puts the points exactly where specified, first dimension fastest",
           "[growth][grid]") {
   GaussianSoftmaxNetwork<2, 1> net(ShapeMatrix<2>::uniform(2, 1.0));
-  const Index added =
-      placeGrid(net, Eigen::Vector2d(0.0, -1.0), Eigen::Vector2d(1.0, 1.0), {3, 2});
+  const Index added = placeGrid(net, Eigen::Vector2d(0.0, -1.0), Eigen::Vector2d(1.0, 1.0), {3, 2});
   REQUIRE(added == 6);
   REQUIRE(net.units() == 6);
   const double expected[6][2] = {{0, -1}, {0.5, -1}, {1, -1}, {0, 1}, {0.5, 1}, {1, 1}};
@@ -51,8 +50,7 @@ TEST_CASE("placeGrid on the stand-up state: 2^8 units with both bounds hit exact
   const Eigen::Matrix<double, 8, 1> hi = Eigen::Matrix<double, 8, 1>::Constant(0.7);
   REQUIRE(placeGrid(net, lo, hi, std::vector<Index>(8, 2)) == 256);
   for (Index i = 0; i < 256; ++i)
-    for (Index k = 0; k < 8; ++k)
-      CHECK(net.centre(i)(k) == ((i >> k) & 1 ? 0.7 : -0.3));
+    for (Index k = 0; k < 8; ++k) CHECK(net.centre(i)(k) == ((i >> k) & 1 ? 0.7 : -0.3));
 }
 
 TEST_CASE("placeGrid rejects bad bounds, counts and oversize grids", "[growth][grid][bad-input]") {
@@ -65,8 +63,7 @@ TEST_CASE("placeGrid rejects bad bounds, counts and oversize grids", "[growth][g
                          Message("placeGrid: expected 2 bounds and counts, got 2, 2 and 1"));
   REQUIRE_THROWS_MATCHES(placeGrid(net, lo, hi, {2, 0}), std::invalid_argument,
                          Message("placeGrid: counts[1] must be >= 1, got 0"));
-  REQUIRE_THROWS_MATCHES(placeGrid(net, Eigen::Vector2d(0, 2), hi, {2, 2}),
-                         std::invalid_argument,
+  REQUIRE_THROWS_MATCHES(placeGrid(net, Eigen::Vector2d(0, 2), hi, {2, 2}), std::invalid_argument,
                          Message("placeGrid: lower[1] = 2 exceeds upper[1] = 1"));
   REQUIRE_THROWS_MATCHES(
       placeGrid(net, Eigen::Vector2d(std::numeric_limits<double>::quiet_NaN(), 0), hi, {2, 2}),
@@ -85,8 +82,7 @@ TEST_CASE("placeGrid rejects bad bounds, counts and oversize grids", "[growth][g
   CHECK(net.refusedAllocations() == 0);
 }
 
-TEMPLATE_LIST_TEST_CASE("NoGrowth never changes the network", "[growth][no-growth]",
-                        AllConfigs) {
+TEMPLATE_LIST_TEST_CASE("NoGrowth never changes the network", "[growth][no-growth]", AllConfigs) {
   using Scalar = typename TestType::Scalar;
   using Net = NetworkFor<TestType>;
   static_assert(GrowthPolicyFor<NoGrowth, Net>);

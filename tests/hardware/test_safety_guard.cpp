@@ -509,8 +509,11 @@ TEST_CASE("S14: every clamp, rate limit and hold is counted, once per injected v
                      "clamps,velocity_limits,",
                      0) == 0);
   const std::string row = c.csvRow();
-  CHECK(row.find("," + std::to_string(clamps) + "," + std::to_string(c.velocityLimits) + ",") !=
-        std::string::npos);
+  // (Built with append: g++ 12 warns falsely (-Wrestrict) on "," + std::string&&.)
+  std::string expected = ",";
+  expected.append(std::to_string(clamps)).append(",");
+  expected.append(std::to_string(c.velocityLimits)).append(",");
+  CHECK(row.find(expected) != std::string::npos);
   CHECK(std::count(header.begin(), header.end(), ',') == std::count(row.begin(), row.end(), ','));
 }
 

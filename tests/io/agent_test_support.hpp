@@ -34,8 +34,8 @@ inline TestAgent makeTestAgent(std::uint64_t seed, double gamma = 0.95) {
   using ActorNet = TestAgent::ActorNetwork;
   using CriticNet = TestAgent::CriticNetwork;
   return TestAgent(p, ActorNet(ActorNet::Shape::uniform(2, 4.0)),
-                   CriticNet(CriticNet::Shape::uniform(2, 4.0)), AeGsbfnGrowth(g),
-                   AeGsbfnGrowth(g), LowPassNoise(n), RandomStream(seed));
+                   CriticNet(CriticNet::Shape::uniform(2, 4.0)), AeGsbfnGrowth(g), AeGsbfnGrowth(g),
+                   LowPassNoise(n), RandomStream(seed));
 }
 
 /// The monitor row of a trial (t = 0: wall time is not compared).

@@ -106,7 +106,8 @@ TEST_CASE("resume: N + checkpoint + fresh process + N equals 2N straight", "[io]
       if (!latest) ::_exit(3);
       TestAgent resumed = test::makeTestAgent(seed);
       io::loadAgentCheckpoint(*latest, resumed);
-      const io::MonitorLog kept = io::truncateMonitor(dir / "monitor.csv", resumed.counters().trials);
+      const io::MonitorLog kept =
+          io::truncateMonitor(dir / "monitor.csv", resumed.counters().trials);
       auto log = io::MonitorWriter::append(dir / "monitor.csv", kept.tStart);
       run(resumed, n, seed, &log);
       io::saveAgentCheckpoint(dir / "final.aegc", resumed, 2.0);
@@ -212,12 +213,12 @@ TEST_CASE("agent load checks hyper-parameters and leaves the target on any error
   CHECK(core(target) == targetBefore);
 
   // A network checkpoint is not an agent checkpoint.
-  CHECK_THROWS_WITH(io::decodeAgentCheckpoint(io::encodeNetworkCheckpoint(agent.criticNetwork()), "net", target),
-                    Catch::Contains("expected 'actor-critic/ae-gsbfn+ae-gsbfn/low-pass', got 'gsbfn-network'"));
+  CHECK_THROWS_WITH(
+      io::decodeAgentCheckpoint(io::encodeNetworkCheckpoint(agent.criticNetwork()), "net", target),
+      Catch::Contains("expected 'actor-critic/ae-gsbfn+ae-gsbfn/low-pass', got 'gsbfn-network'"));
 }
 
-TEST_CASE("agent save is refused inside a trial and with a non-finite parameter",
-          "[io][agent]") {
+TEST_CASE("agent save is refused inside a trial and with a non-finite parameter", "[io][agent]") {
   test::ScratchDir dir("agent-refuse");
   TestAgent agent = test::makeTestAgent(9);
   run(agent, 2, 9);
@@ -230,9 +231,9 @@ TEST_CASE("agent save is refused inside a trial and with a non-finite parameter"
   agent.learn(0.0, TestAgent::StateVector(0.1, 0.0), true, false);
   REQUIRE_FALSE(agent.inTrial());
   agent.criticNetwork().weights(0)(0) = std::numeric_limits<double>::quiet_NaN();
-  CHECK_THROWS_WITH(io::saveAgentCheckpoint(path, agent),
-                    Catch::Contains("critic.unit[0].weights[0] = nan") &&
-                        Catch::Contains("refusing to save"));
+  CHECK_THROWS_WITH(
+      io::saveAgentCheckpoint(path, agent),
+      Catch::Contains("critic.unit[0].weights[0] = nan") && Catch::Contains("refusing to save"));
   CHECK(io::readFileBytes(path) == old);
   CHECK(dir.files() == std::vector<std::string>{"a.aegc"});
 }

@@ -20,7 +20,9 @@ using Fault = test::FaultInjectingFileSystem;
 using Net = GaussianSoftmaxNetwork<2, 1, double>;
 
 namespace {
-std::vector<std::uint8_t> bytesOf(const std::string& s) { return {s.begin(), s.end()}; }
+std::vector<std::uint8_t> bytesOf(const std::string& s) {
+  return {s.begin(), s.end()};
+}
 }  // namespace
 
 TEST_CASE("writeFileAtomically replaces the file and leaves no temp file", "[io][atomic]") {
@@ -79,8 +81,9 @@ TEST_CASE("a failed directory fsync after the rename is reported", "[io][atomic]
   const auto path = dir / "x.bin";
   Fault fs;
   fs.failOn(Fault::Op::Fsync, EIO, 2);  // the first fsync is the file's, the second the folder's
-  CHECK_THROWS_WITH(io::writeFileAtomically(path, bytesOf("data"), fs),
-                    Catch::Contains("fsync of directory") && Catch::Contains("durability unconfirmed"));
+  CHECK_THROWS_WITH(
+      io::writeFileAtomically(path, bytesOf("data"), fs),
+      Catch::Contains("fsync of directory") && Catch::Contains("durability unconfirmed"));
   CHECK(io::readFileBytes(path) == bytesOf("data"));
   CHECK(dir.files() == std::vector<std::string>{"x.bin"});
 }
@@ -187,7 +190,8 @@ TEST_CASE("findLatestValidCheckpoint skips damaged newer files", "[io][retention
   test::ScratchDir dir("latest");
   io::CheckpointDirectory ckpts(dir.path());
   for (std::uint64_t trial : {1, 2, 3})
-    ckpts.save(trial, io::encodeNetworkCheckpoint(test::makeRandomNetwork<Net>(2, 1, 3, trial), {trial, 0}));
+    ckpts.save(trial, io::encodeNetworkCheckpoint(test::makeRandomNetwork<Net>(2, 1, 3, trial),
+                                                  {trial, 0}));
   // Damage the newest (bit flip) and make the second newest a short file.
   auto newest = io::readFileBytes(ckpts.pathFor(3));
   newest[newest.size() / 2] ^= 0x10;
@@ -196,16 +200,19 @@ TEST_CASE("findLatestValidCheckpoint skips damaged newer files", "[io][retention
   second.resize(40);
   io::writeFileAtomically(ckpts.pathFor(2), second);
   std::vector<std::string> why;
-  const auto latest = io::findLatestValidCheckpoint(dir.path(), io::validateCheckpointContainer, &why);
+  const auto latest =
+      io::findLatestValidCheckpoint(dir.path(), io::validateCheckpointContainer, &why);
   REQUIRE(latest);
   CHECK(*latest == ckpts.pathFor(1));
   REQUIRE(why.size() == 2);
-  CHECK_THAT(why[0], Catch::Contains("checkpoint-0000000003.aegc") && Catch::Contains("CRC-32 mismatch"));
+  CHECK_THAT(why[0],
+             Catch::Contains("checkpoint-0000000003.aegc") && Catch::Contains("CRC-32 mismatch"));
   CHECK_THAT(why[1], Catch::Contains("checkpoint-0000000002.aegc"));
   // A full-decode validator (typed) also works.
-  const auto typed = io::findLatestValidCheckpoint(dir.path(), [](auto bytes, const std::string& src) {
-    (void)io::decodeNetworkCheckpoint<Net>(bytes, src);
-  });
+  const auto typed =
+      io::findLatestValidCheckpoint(dir.path(), [](auto bytes, const std::string& src) {
+        (void)io::decodeNetworkCheckpoint<Net>(bytes, src);
+      });
   CHECK(typed == latest);
   test::ScratchDir empty("latest-empty");
   CHECK_FALSE(io::findLatestValidCheckpoint(empty.path()));

@@ -13,7 +13,9 @@
 using namespace aegsbfn::io;
 
 namespace {
-std::vector<std::uint8_t> bytesOf(const std::string& s) { return {s.begin(), s.end()}; }
+std::vector<std::uint8_t> bytesOf(const std::string& s) {
+  return {s.begin(), s.end()};
+}
 }  // namespace
 
 TEST_CASE("crc32 matches the published check values", "[io][crc]") {
@@ -38,15 +40,19 @@ TEST_CASE("ByteWriter writes little-endian whatever the host", "[io][bytes]") {
   w.string("ab");
   const std::vector<std::uint8_t> expected{
       0x02, 0x01, 0x06, 0x05, 0x04, 0x03, 0x0E, 0x0D, 0x0C, 0x0B, 0x0A, 0x09, 0x08, 0x07,
-      0xFE, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0, 0, 0, 0, 0, 0, 0xF0, 0x3F,
-      0, 0, 0, 0x80, 2, 0, 0, 0, 'a', 'b'};
+      0xFE, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0,    0,    0,    0,    0,    0,
+      0xF0, 0x3F, 0,    0,    0,    0x80, 2,    0,    0,    0,    'a',  'b'};
   CHECK(w.bytes() == expected);
 }
 
 TEST_CASE("ByteReader reads back every value bit-exactly", "[io][bytes]") {
   ByteWriter w;
-  const double values[] = {0.0, -0.0, 1e-310, std::numeric_limits<double>::max(),
-                           std::numeric_limits<double>::quiet_NaN(), 0.1};
+  const double values[] = {0.0,
+                           -0.0,
+                           1e-310,
+                           std::numeric_limits<double>::max(),
+                           std::numeric_limits<double>::quiet_NaN(),
+                           0.1};
   for (double v : values) w.f64(v);
   w.f32(3.25f);
   w.i64(std::numeric_limits<std::int64_t>::min());

@@ -21,7 +21,8 @@
 using namespace aegsbfn;
 
 namespace {
-const std::filesystem::path goldenDir = std::filesystem::path(AEGSBFN_TEST_DATA_DIR) / "checkpoints";
+const std::filesystem::path goldenDir =
+    std::filesystem::path(AEGSBFN_TEST_DATA_DIR) / "checkpoints";
 
 struct Expected {
   std::vector<std::vector<double>> states, outputs;
@@ -78,13 +79,15 @@ void checkGolden(const std::string& name, Index stateDim) {
   Net net = test::golden::template makeNetwork<Net>(stateDim);  // a different network, replaced
   io::loadNetworkCheckpoint(file, net);
   // The format is a pure function of the model: re-saving reproduces the core bytes.
-  CHECK(io::checkpointCore(io::encodeNetworkCheckpoint(net, {7, 1234})) == io::checkpointCore(bytes));
+  CHECK(io::checkpointCore(io::encodeNetworkCheckpoint(net, {7, 1234})) ==
+        io::checkpointCore(bytes));
   const Expected e = readExpected(goldenDir / (name + ".expected"));
   REQUIRE(e.states.size() == 100);
   int exact = 0;
   for (std::size_t k = 0; k < e.states.size(); ++k) {
     typename Net::StateVector s(stateDim);
-    for (Index d = 0; d < stateDim; ++d) s(d) = typename Net::ScalarType(e.states[k][std::size_t(d)]);
+    for (Index d = 0; d < stateDim; ++d)
+      s(d) = typename Net::ScalarType(e.states[k][std::size_t(d)]);
     const auto y = net(s);
     REQUIRE(std::size_t(y.size()) == e.outputs[k].size());
     bool same = true;

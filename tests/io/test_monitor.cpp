@@ -89,14 +89,16 @@ TEST_CASE("monitor reader rejects malformed files naming line and column", "[io]
                     Catch::Contains("m.csv:2: expected header"));
   CHECK_THROWS_WITH(io::parseMonitor(first + header + "1,2,3,4,0,5,6,7\n", "m.csv"),
                     Catch::Contains("m.csv:3: expected 9 fields, got 8"));
-  CHECK_THROWS_WITH(io::parseMonitor(first + header + "1,2,3,4,0,5,6,7,8\n1,2,x,4,0,5,6,7,8\n", "m.csv"),
-                    Catch::Contains("m.csv:4: column 3 (t): expected a number, got 'x'"));
+  CHECK_THROWS_WITH(
+      io::parseMonitor(first + header + "1,2,3,4,0,5,6,7,8\n1,2,x,4,0,5,6,7,8\n", "m.csv"),
+      Catch::Contains("m.csv:4: column 3 (t): expected a number, got 'x'"));
   CHECK_THROWS_WITH(io::parseMonitor(first + header + "1,2,3,4,2,5,6,7,8\n", "m.csv"),
                     Catch::Contains("column 5 (success): expected 0 or 1, got 2"));
   CHECK_THROWS_WITH(io::parseMonitor(first + header + "1,2,3,4,0,5,6,7,8", "m.csv"),
                     Catch::Contains("m.csv:3: incomplete last line"));
   // Key order and extra keys in the JSON object are accepted (it is JSON).
-  const auto log = io::parseMonitor("#{\"env_id\": \"Y\", \"extra\": 1, \"t_start\": 2}\n" + header, "ok");
+  const auto log =
+      io::parseMonitor("#{\"env_id\": \"Y\", \"extra\": 1, \"t_start\": 2}\n" + header, "ok");
   CHECK(log.envId == "Y");
   CHECK(log.tStart == 2.0);
 }

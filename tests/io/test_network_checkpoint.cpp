@@ -157,8 +157,7 @@ TEST_CASE("truncation at every byte offset gives a clean error and leaves the ta
   CHECK(core(target) == before);
 }
 
-TEST_CASE("every header bit flip and 1000 random payload bit flips are detected",
-          "[io][network]") {
+TEST_CASE("every header bit flip and 1000 random payload bit flips are detected", "[io][network]") {
   using Net = GaussianSoftmaxNetwork<8, 3, double>;
   const std::uint64_t seed = test::testSeed(31);
   const Net original = test::makeRandomNetwork<Net>(8, 3, 10, seed);
@@ -188,8 +187,9 @@ TEST_CASE("every header bit flip and 1000 random payload bit flips are detected"
 
 TEST_CASE("a newer major format is rejected with the version policy message", "[io][version]") {
   using Net = GaussianSoftmaxNetwork<2, 1, double>;
-  std::vector<std::uint8_t> bytes = io::encodeNetworkCheckpoint(test::makeRandomNetwork<Net>(2, 1, 2, 1));
-  bytes[8] = 2;  // major 2
+  std::vector<std::uint8_t> bytes =
+      io::encodeNetworkCheckpoint(test::makeRandomNetwork<Net>(2, 1, 2, 1));
+  bytes[8] = 2;   // major 2
   bytes[10] = 3;  // minor 3
   try {
     (void)io::decodeNetworkCheckpoint<Net>(bytes, "new.aegc");
@@ -213,13 +213,15 @@ TEST_CASE("a newer minor of the same major loads, skipping appended header field
   const Net loaded = io::decodeNetworkCheckpoint<Net>(reframe(bytes, 7, extra), "newer-minor");
   CHECK(core(loaded) == io::checkpointCore(bytes));
   // The same extra bytes under this build's own minor are an error, not skipped.
-  CHECK_THROWS_WITH(io::decodeNetworkCheckpoint<Net>(reframe(bytes, 0, extra), "same-minor"),
-                    Catch::Contains("field 'header'") && Catch::Contains("5 unexpected trailing bytes"));
+  CHECK_THROWS_WITH(
+      io::decodeNetworkCheckpoint<Net>(reframe(bytes, 0, extra), "same-minor"),
+      Catch::Contains("field 'header'") && Catch::Contains("5 unexpected trailing bytes"));
 }
 
 TEST_CASE("not a checkpoint: wrong magic, empty file, wrong algorithm", "[io][validation]") {
   using Net = GaussianSoftmaxNetwork<2, 1, double>;
-  std::vector<std::uint8_t> bytes = io::encodeNetworkCheckpoint(test::makeRandomNetwork<Net>(2, 1, 2, 1));
+  std::vector<std::uint8_t> bytes =
+      io::encodeNetworkCheckpoint(test::makeRandomNetwork<Net>(2, 1, 2, 1));
   CHECK_THROWS_WITH(io::decodeNetworkCheckpoint<Net>(std::span(bytes).first(0), "e"),
                     Catch::Contains("shorter than the 32-byte preamble"));
   std::vector<std::uint8_t> text(bytes.size(), 'x');
@@ -285,7 +287,8 @@ TEST_CASE("field validation names the field and offset (CRC intact)", "[io][vali
   }
   {
     auto s = sec;
-    std::copy(sec.begin() + unit0, sec.begin() + unit0 + 8, s.begin() + unit0 + unitSize);  // unit 1 id := unit 0 id
+    std::copy(sec.begin() + unit0, sec.begin() + unit0 + 8,
+              s.begin() + unit0 + unitSize);  // unit 1 id := unit 0 id
     expectError(s, "network.unit.id", unitsAt + 4, "appears twice");
   }
   {
@@ -329,10 +332,12 @@ TEST_CASE("saving refuses a non-finite network and names the parameter", "[io][n
   }
   net.weights(2)(1) = 0.0;
   net.eligibility()(0, 0) = std::numeric_limits<double>::quiet_NaN();
-  CHECK_THROWS_WITH(io::encodeNetworkCheckpoint(net), Catch::Contains("network.unit[0].eligibility[0] = nan"));
+  CHECK_THROWS_WITH(io::encodeNetworkCheckpoint(net),
+                    Catch::Contains("network.unit[0].eligibility[0] = nan"));
   net.eligibility()(0, 0) = 0.0;
   net.activationTrace()(3) = -std::numeric_limits<double>::infinity();
-  CHECK_THROWS_WITH(io::encodeNetworkCheckpoint(net), Catch::Contains("network.unit[3].activation_trace[0] = -inf"));
+  CHECK_THROWS_WITH(io::encodeNetworkCheckpoint(net),
+                    Catch::Contains("network.unit[3].activation_trace[0] = -inf"));
 }
 
 TEST_CASE("an empty network round-trips", "[io][network]") {

@@ -10,8 +10,8 @@
 #include <stdexcept>
 #include <vector>
 
-#define eigen_assert(x) \
-  do {                  \
+#define eigen_assert(x)                                             \
+  do {                                                              \
     if (!(x)) throw std::runtime_error("eigen_assert failed: " #x); \
   } while (false)
 
@@ -60,8 +60,12 @@ void* operator new(std::size_t n) {
   if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
 #endif
 
 using namespace aegsbfn;
@@ -109,7 +113,10 @@ TEST_CASE("the detectors work", "[learning][no_malloc]") {
 #else
   WARN("operator new is not counted under AddressSanitizer (see above)");
 #endif
-  REQUIRE(heapCallsDuring([] { Eigen::Matrix<double, 8, 1> v = Eigen::Matrix<double, 8, 1>::Ones(); (void)v; }) == 0);
+  REQUIRE(heapCallsDuring([] {
+            Eigen::Matrix<double, 8, 1> v = Eigen::Matrix<double, 8, 1>::Ones();
+            (void)v;
+          }) == 0);
 }
 
 TEMPLATE_TEST_CASE("act + learn with 72 fixed units allocate nothing", "[learning][no_malloc]",

@@ -108,7 +108,8 @@ TEST_CASE("a non-finite reward or next state skips the update, weights bit-ident
   }
 }
 
-TEST_CASE("a non-finite TD error from finite inputs skips the update", "[learning][reliability][L5]") {
+TEST_CASE("a non-finite TD error from finite inputs skips the update",
+          "[learning][reliability][L5]") {
   Agent agent = makeAgent(6);
   // every critic weight at half the largest double: V = w * sum b stays finite
   // whatever the rounding of sum b (~1 +- a few ulp), r + gamma V' - V with
@@ -137,8 +138,8 @@ TEST_CASE("misuse of the step protocol throws", "[learning][actor_critic]") {
   using DynAgent = ActorCritic<Dynamic, Dynamic, AeGsbfnGrowth, AeGsbfnGrowth, WhiteGaussianNoise>;
   auto shape = ShapeMatrix<Dynamic>::uniform(3, 1.0);
   ActorCriticParams p;
-  DynAgent dyn(p, DynAgent::ActorNetwork(shape, 2), DynAgent::CriticNetwork(shape),
-               AeGsbfnGrowth{}, AeGsbfnGrowth{}, WhiteGaussianNoise{}, RandomStream(1));
+  DynAgent dyn(p, DynAgent::ActorNetwork(shape, 2), DynAgent::CriticNetwork(shape), AeGsbfnGrowth{},
+               AeGsbfnGrowth{}, WhiteGaussianNoise{}, RandomStream(1));
   REQUIRE_THROWS_WITH(dyn.beginTrial(Eigen::VectorXd::Zero(4)),
                       Catch::Contains("expected a state of 3 entries, got 4x1"));
   dyn.beginTrial(Eigen::VectorXd::Zero(3));

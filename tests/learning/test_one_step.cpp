@@ -39,7 +39,9 @@ double dot(const std::vector<double>& x, const std::vector<double>& y) {
   return r;
 }
 
-double g(double x) { return 2.0 / (1.0 + std::exp(-x)) - 1.0; }
+double g(double x) {
+  return 2.0 / (1.0 + std::exp(-x)) - 1.0;
+}
 
 template <class Config>
 struct Fixture {
@@ -48,14 +50,13 @@ struct Fixture {
   using Agent = ActorCritic<D, 2, RecordingGrowth, RecordingGrowth, ScriptedNoise, Scalar>;
   using State = Vector<Scalar, D>;
   const Index n = Config::runtimeStateDim;
-  std::vector<VectorX<double>> centres{VectorX<double>::Zero(n),
-                                       VectorX<double>::Constant(n, 0.5)};
+  std::vector<VectorX<double>> centres{VectorX<double>::Zero(n), VectorX<double>::Constant(n, 0.5)};
   State s0 = State::Constant(n, Scalar(0.3));
   State s1 = State::Constant(n, Scalar(0.6));
   State s2 = State::Constant(n, Scalar(0.1));
-  std::vector<double> v{0.5, -0.2};                 // critic weights
-  std::vector<std::vector<double>> w{{0.3, -0.1},   // actor weights, unit 0
-                                     {0.2, 0.5}};   // unit 1
+  std::vector<double> v{0.5, -0.2};                // critic weights
+  std::vector<std::vector<double>> w{{0.3, -0.1},  // actor weights, unit 0
+                                     {0.2, 0.5}};  // unit 1
 
   Agent make(TraceUpdateOrder order, std::vector<std::vector<double>> noise) {
     auto shape = ShapeMatrix<D, Scalar>::uniform(n, Scalar(1));
@@ -72,16 +73,20 @@ struct Fixture {
     ActorCriticParams p;
     p.uMax = {0.5, 2.0};
     p.traceOrder = order;
-    return Agent(p, std::move(actorNet), std::move(criticNet), RecordingGrowth{},
-                 RecordingGrowth{}, ScriptedNoise(std::move(noise)), RandomStream(1));
+    return Agent(p, std::move(actorNet), std::move(criticNet), RecordingGrowth{}, RecordingGrowth{},
+                 ScriptedNoise(std::move(noise)), RandomStream(1));
   }
 
-  std::vector<double> b(const State& s) const { return basisOracle(centres, s.template cast<double>()); }
+  std::vector<double> b(const State& s) const {
+    return basisOracle(centres, s.template cast<double>());
+  }
 };
 
 template <class Scalar>
 Approx near(double x) {
-  return Approx(x).epsilon(10 * Tolerance<Scalar>::relative).margin(10 * Tolerance<Scalar>::absolute);
+  return Approx(x)
+      .epsilon(10 * Tolerance<Scalar>::relative)
+      .margin(10 * Tolerance<Scalar>::absolute);
 }
 
 }  // namespace
@@ -187,7 +192,8 @@ TEMPLATE_LIST_TEST_CASE("one step in the conventional order: trace first, then e
   for (int i = 0; i < 2; ++i) {
     const double e2 = 0.54 * e1[i] + b1[i];
     REQUIRE(double(agent.criticNetwork().eligibility()(i, 0)) == near<Scalar>(e2));
-    REQUIRE(double(agent.criticNetwork().weights(i)(0)) == near<Scalar>(v1[i] + 0.02 * delta2 * e2));
+    REQUIRE(double(agent.criticNetwork().weights(i)(0)) ==
+            near<Scalar>(v1[i] + 0.02 * delta2 * e2));
   }
 }
 

@@ -47,11 +47,10 @@ Agent2<Scalar> makeAgent(std::uint64_t seed, double alpha = 0.1, double beta = 0
 bool sameExceptWallTime(const TrialStats& a, const TrialStats& b) {
   return a.trial == b.trial && a.trialReturn == b.trialReturn && a.length == b.length &&
          a.success == b.success && a.terminal == b.terminal && a.truncated == b.truncated &&
-         a.aborted == b.aborted && a.actorUnits == b.actorUnits &&
-         a.criticUnits == b.criticUnits && a.allocations == b.allocations &&
-         a.eliminations == b.eliminations && a.actorGrowth == b.actorGrowth &&
-         a.criticGrowth == b.criticGrowth && a.skippedUpdates == b.skippedUpdates &&
-         a.totalSteps == b.totalSteps;
+         a.aborted == b.aborted && a.actorUnits == b.actorUnits && a.criticUnits == b.criticUnits &&
+         a.allocations == b.allocations && a.eliminations == b.eliminations &&
+         a.actorGrowth == b.actorGrowth && a.criticGrowth == b.criticGrowth &&
+         a.skippedUpdates == b.skippedUpdates && a.totalSteps == b.totalSteps;
 }
 
 template <class A>
@@ -144,7 +143,8 @@ TEST_CASE("train() reports per-trial statistics consistent with the steps", "[le
     REQUIRE(s.skippedUpdates == 0);
   }
   REQUIRE(allocations == allocationsSeen);
-  REQUIRE(allocations == stats.back().actorGrowth.allocations + stats.back().criticGrowth.allocations);
+  REQUIRE(allocations ==
+          stats.back().actorGrowth.allocations + stats.back().criticGrowth.allocations);
   REQUIRE(result.steps == total);
   REQUIRE(agent.counters().trials == 6);
 
@@ -283,7 +283,8 @@ TEST_CASE("learning on WallTask beats an untrained learner by a wide margin",
   }
   const double bestUntrained = *std::max_element(untrained.begin(), untrained.end());
   REQUIRE(bestUntrained < -120.0);
-  const auto good = std::count_if(trained.begin(), trained.end(), [](double r) { return r > -60.0; });
+  const auto good =
+      std::count_if(trained.begin(), trained.end(), [](double r) { return r > -60.0; });
   REQUIRE(good >= 4);
   std::vector<double> sorted = trained;
   std::sort(sorted.begin(), sorted.end());

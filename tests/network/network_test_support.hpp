@@ -53,7 +53,7 @@ Net randomNetwork(RandomStream& rng, Index n, Index units, bool fullShape,
   Net net(randomShape<Net::StateDimAtCompileTime, Scalar>(rng, n, fullShape), kOutDim, params);
   for (Index i = 0; i < units; ++i) {
     const auto index = net.addUnit(randomVector<Scalar>(rng, n, -1.0, 1.0));
-    for (Index j = 0; j < kOutDim; ++j) net.weights(*index)(j) = Scalar(rng.uniform(-2.0, 2.0));
+    for (Index j = 0; j < kOutDim; ++j) net.weights (*index)(j) = Scalar(rng.uniform(-2.0, 2.0));
   }
   return net;
 }

@@ -63,16 +63,15 @@ TEST_CASE("the output dimension must match a fixed OutDim", "[network][bad-input
                          std::invalid_argument,
                          Message("GaussianSoftmaxNetwork output dimension: expected 3, got 2"));
   REQUIRE_THROWS_MATCHES(
-      (GaussianSoftmaxNetwork<2, Dynamic>(ShapeMatrix<2>::uniform(2, 1.0))),
-      std::invalid_argument,
+      (GaussianSoftmaxNetwork<2, Dynamic>(ShapeMatrix<2>::uniform(2, 1.0))), std::invalid_argument,
       Message("GaussianSoftmaxNetwork output dimension: expected a positive size, got 0"));
 }
 
 TEST_CASE("bad network params are all reported in one message", "[network][bad-input]") {
   using Net = GaussianSoftmaxNetwork<2, 1>;
-  REQUIRE_THROWS_MATCHES(
-      Net(ShapeMatrix<2>::uniform(2, 1.0), 1, {.maxUnits = 0}), std::invalid_argument,
-      Message("GaussianSoftmaxNetwork::Params: maxUnits must be > 0, got 0"));
+  REQUIRE_THROWS_MATCHES(Net(ShapeMatrix<2>::uniform(2, 1.0), 1, {.maxUnits = 0}),
+                         std::invalid_argument,
+                         Message("GaussianSoftmaxNetwork::Params: maxUnits must be > 0, got 0"));
   REQUIRE_THROWS_MATCHES(
       Net(ShapeMatrix<2>::uniform(2, 1.0), 1, {.maxUnits = -1, .initialCapacity = -4}),
       std::invalid_argument,
@@ -93,6 +92,7 @@ TEST_CASE("a unit index out of range is rejected", "[network][bad-input]") {
                          Message("GaussianSoftmaxNetwork: unit index -1 out of range [0, 3)"));
   REQUIRE_THROWS_MATCHES(
       net.restoreCounters(2, 0), std::invalid_argument,
-      Message("GaussianSoftmaxNetwork::restoreCounters: next unit id 2 is not above existing id 2"));
+      Message(
+          "GaussianSoftmaxNetwork::restoreCounters: next unit id 2 is not above existing id 2"));
   CHECK(net.units() == 3);
 }

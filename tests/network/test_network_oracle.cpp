@@ -124,7 +124,7 @@ TEMPLATE_LIST_TEST_CASE("far from every centre b stays finite and the nearest un
       const Scalar excess = u.dot(z) - u.dot(z0) + Scalar(0.05);
       if (excess > 0) z -= excess * u;
       const auto index = net.addUnit(mInv * z);
-      for (Index j = 0; j < kOutDim; ++j) net.weights(*index)(j) = Scalar(rng.uniform(-2, 2));
+      for (Index j = 0; j < kOutDim; ++j) net.weights (*index)(j) = Scalar(rng.uniform(-2, 2));
     }
     net.weights(0) << Scalar(1), Scalar(-2), Scalar(3);
     const VectorX<Scalar> s = mInv * (z0 + Scalar(1e3) * u);
@@ -142,7 +142,8 @@ TEMPLATE_LIST_TEST_CASE("far from every centre b stays finite and the nearest un
     CHECK((ws.basis().array() >= Scalar(0)).all());
     // The output is the nearest unit's weights, as the normalized formula says.
     REQUIRE(ws.output().allFinite());
-    CHECK(std::abs(double(ws.output()(2)) - 3.0) <= 3 * tol + 1e-3 * double(!std::is_same_v<Scalar, double>));
+    CHECK(std::abs(double(ws.output()(2)) - 3.0) <=
+          3 * tol + 1e-3 * double(!std::is_same_v<Scalar, double>));
     // The oracle agrees on log a_0 ~ -5e5 (relative accuracy).
     const Oracle o = oracle(net, s);
     CHECK(std::abs(double(ws.maxLogActivation()) - double(o.maxLogA)) <=

@@ -79,10 +79,18 @@ TEST_CASE("the no-malloc check fires on a heap allocation", "[network][no-malloc
 }
 
 TEST_CASE("a step on fixed dimensions allocates no heap memory", "[network][no-malloc]") {
-  SECTION("StateDim 8, double, diagonal M") { checkStepAllocatesNothing<8, double>(false); }
-  SECTION("StateDim 8, double, full M") { checkStepAllocatesNothing<8, double>(true); }
-  SECTION("StateDim 20, float, diagonal M") { checkStepAllocatesNothing<20, float>(false); }
-  SECTION("StateDim 2, double, full M") { checkStepAllocatesNothing<2, double>(true); }
+  SECTION("StateDim 8, double, diagonal M") {
+    checkStepAllocatesNothing<8, double>(false);
+  }
+  SECTION("StateDim 8, double, full M") {
+    checkStepAllocatesNothing<8, double>(true);
+  }
+  SECTION("StateDim 20, float, diagonal M") {
+    checkStepAllocatesNothing<20, float>(false);
+  }
+  SECTION("StateDim 2, double, full M") {
+    checkStepAllocatesNothing<2, double>(true);
+  }
 }
 
 TEST_CASE("addUnit may allocate: it is the one step part outside the guarantee",

@@ -51,8 +51,7 @@ TEST_CASE("ShapeMatrix rejects bad diagonals with a message naming the problem",
                          Message("ShapeMatrix: expected 8 diagonal entries, got 7"));
   REQUIRE_THROWS_MATCHES(Shape8::uniform(9, 1.0), std::invalid_argument,
                          Message("ShapeMatrix: expected 8 diagonal entries, got 9"));
-  REQUIRE_THROWS_MATCHES(ShapeMatrix<Dynamic>::diagonal(Eigen::VectorXd(0)),
-                         std::invalid_argument,
+  REQUIRE_THROWS_MATCHES(ShapeMatrix<Dynamic>::diagonal(Eigen::VectorXd(0)), std::invalid_argument,
                          Message("ShapeMatrix: expected at least 1 diagonal entries, got 0"));
   Eigen::VectorXd bad = Eigen::VectorXd::Ones(8);
   const double nan = std::numeric_limits<double>::quiet_NaN();

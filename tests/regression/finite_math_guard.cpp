@@ -2,4 +2,6 @@
 // in aegsbfn/core/config.hpp must stop it under -ffast-math.
 #include "aegsbfn/core/config.hpp"
 
-int main() { return 0; }
+int main() {
+  return 0;
+}

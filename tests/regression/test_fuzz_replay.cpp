@@ -24,7 +24,8 @@ namespace fs = std::filesystem;
 const fs::path fuzzDir = AEGSBFN_FUZZ_DIR;
 
 std::vector<fs::path> inputsOf(const std::string& harness,
-                              std::initializer_list<const char*> kinds = {"corpus", "regression"}) {
+                               std::initializer_list<const char*> kinds = {"corpus",
+                                                                           "regression"}) {
   std::vector<fs::path> files;
   for (const char* kind : kinds) {
     const fs::path dir = fuzzDir / kind / harness;
@@ -91,8 +92,9 @@ void replayOpen(const std::string& harness, EntryPoint entryPoint) {
     }
     int status = 0;
     REQUIRE(::waitpid(child, &status, 0) == child);
-    INFO("open finding " << f.string() << (WIFSIGNALED(status) ? " killed the child by signal "
-                                                               : " exited with status ")
+    INFO("open finding " << f.string()
+                         << (WIFSIGNALED(status) ? " killed the child by signal "
+                                                 : " exited with status ")
                          << (WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status)));
     CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 0));
   }
@@ -107,8 +109,7 @@ TEST_CASE("fuzz inputs: open findings (expected to fail until fixed)",
 
 // The entry points must be able to fail: a seed that loads must be accepted,
 // and a broken promise must surface as FuzzFinding, not be swallowed.
-TEST_CASE("fuzz entry points accept a valid file and reject a damaged one",
-          "[regression][fuzz]") {
+TEST_CASE("fuzz entry points accept a valid file and reject a damaged one", "[regression][fuzz]") {
   const auto golden = bytesOf(fuzzDir / "corpus" / "checkpoint" / "agent-1.0-double.aegc");
   aegsbfn::test::TestAgent agent = aegsbfn::test::makeTestAgent(1);
   aegsbfn::io::decodeAgentCheckpoint(golden, "golden", agent);
@@ -130,7 +131,5 @@ TEST_CASE("fuzz entry points accept a valid file and reject a damaged one",
   CHECK_NOTHROW(aegsbfn::fuzz::checkpointInput(damaged));
 
   const std::string notUrdf = "<robot name='r'><link name='a'/></robot>";
-  CHECK_THROWS_WITH(
-      aegsbfn::parseUrdf(notUrdf, "fuzz.urdf"),
-      Catch::StartsWith("fuzz.urdf:"));
+  CHECK_THROWS_WITH(aegsbfn::parseUrdf(notUrdf, "fuzz.urdf"), Catch::StartsWith("fuzz.urdf:"));
 }

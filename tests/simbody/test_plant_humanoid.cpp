@@ -38,7 +38,8 @@ RobotModel ball() {
 
 }  // namespace
 
-TEST_CASE("HumanoidPlant: HOAP-1 standing with constant targets stays upright 10 s", "[simbody][plant]") {
+TEST_CASE("HumanoidPlant: HOAP-1 standing with constant targets stays upright 10 s",
+          "[simbody][plant]") {
   HumanoidPlant plant(hoap1());
   REQUIRE(plant.numJoints() == 20);
   REQUIRE(plant.jointNames().front() == "r_hip_yaw");
@@ -54,7 +55,8 @@ TEST_CASE("HumanoidPlant: HOAP-1 standing with constant targets stays upright 10
   }
   const Eigen::Matrix<double, 6, 1> end = plant.basePose();
   const double drift = (end.head<3>() - start.head<3>()).norm();
-  INFO("base drift " << drift * 1e3 << " mm, max tilt " << maxTilt << " rad, chest " << plant.chestHeight());
+  INFO("base drift " << drift * 1e3 << " mm, max tilt " << maxTilt << " rad, chest "
+                     << plant.chestHeight());
   CHECK(plant.time() == Approx(10.0));
   CHECK(drift < 5e-3);
   CHECK(maxTilt < 0.1);
@@ -182,6 +184,5 @@ TEST_CASE("HumanoidPlant: bad models fail with the link or joint named", "[simbo
                     "PlantCore: armature must be finite and >= 0, got -0.001");
   HumanoidPlantOptions loose;
   loose.plant.accuracy = 1.0;  // Simbody would abort the process on this
-  CHECK_THROWS_WITH(HumanoidPlant(hoap1(), loose),
-                    "PlantCore: accuracy must be in (0, 1), got 1");
+  CHECK_THROWS_WITH(HumanoidPlant(hoap1(), loose), "PlantCore: accuracy must be in (0, 1), got 1");
 }

@@ -38,14 +38,20 @@ struct RandomWalk {
   Eigen::Vector3d start, now;
   double step, range;
   Eigen::VectorXd lo, hi;
-  RandomWalk(std::uint64_t seed, const PlantCore& plant, const Eigen::Vector3d& s,
-             double stepRad, double rangeRad)
-      : rng(seed), start(s), now(s), step(stepRad), range(rangeRad),
-        lo(plant.lowerLimits()), hi(plant.upperLimits()) {}
+  RandomWalk(std::uint64_t seed, const PlantCore& plant, const Eigen::Vector3d& s, double stepRad,
+             double rangeRad)
+      : rng(seed),
+        start(s),
+        now(s),
+        step(stepRad),
+        range(rangeRad),
+        lo(plant.lowerLimits()),
+        hi(plant.upperLimits()) {}
   const Eigen::Vector3d& next() {
     std::uniform_real_distribution<double> u(-step, step);
     for (int i = 0; i < 3; ++i)
-      now[i] = std::clamp(std::clamp(now[i] + u(rng), start[i] - range, start[i] + range), lo[i], hi[i]);
+      now[i] =
+          std::clamp(std::clamp(now[i] + u(rng), start[i] - range, start[i] + range), lo[i], hi[i]);
     return now;
   }
 };
@@ -59,7 +65,8 @@ Eigen::Vector3d scriptedStandUp(double t, const Eigen::Vector3d& seated) {
   const Eigen::Vector3d lean(-2.0, seated[1], -0.44);
   const double a = std::clamp(t, 0.0, 1.0), s = std::clamp((t - 1.0) / 2.0, 0.0, 1.0);
   if (a < 1.0) return (1.0 - a) * seated + a * lean;
-  const double pitch = -lean.sum() * (1.0 - s * s);  // trunk pitch = -(hip + knee + ankle), feet flat
+  const double pitch =
+      -lean.sum() * (1.0 - s * s);  // trunk pitch = -(hip + knee + ankle), feet flat
   const double knee = (1.0 - s) * lean[1], ankle = (1.0 - s) * lean[2];
   return {std::max(-pitch - knee - ankle, -2.0), knee, ankle};
 }
@@ -91,7 +98,8 @@ TEST_CASE("SagittalHumanoid: lumped segments keep the model's mass", "[simbody][
   CHECK(bp.servos[1].limits.lower == 0.0);
 }
 
-TEST_CASE("SagittalHumanoid: armature adds a rotor disc per motor about each pin axis", "[simbody][plant]") {
+TEST_CASE("SagittalHumanoid: armature adds a rotor disc per motor about each pin axis",
+          "[simbody][plant]") {
   // Oracle: a thin disc of axial inertia J per motor, J/2 across; the lumped
   // pins stand for two motors and turn about world y (the segments' y axis).
   const auto inertiaAboutOrigin = [](double armature, int body) {
@@ -131,9 +139,9 @@ TEST_CASE("SagittalHumanoid: ramped targets keep the servo torque continuous", "
     CHECK((target - jump).norm() == 0.0);
     for (int i = 0; i < 3; ++i) {
       // Without the ramp the torque jumps by kp * delta (nothing saturates here).
-      const double kp = plant.options().gainsFor(plant.jointNames()[static_cast<std::size_t>(i)]).kp;
-      CHECK(after[i] - before[i] ==
-            Approx(ramp ? 0.0 : kp * (jump[i] - seated[i])).margin(1e-12));
+      const double kp =
+          plant.options().gainsFor(plant.jointNames()[static_cast<std::size_t>(i)]).kp;
+      CHECK(after[i] - before[i] == Approx(ramp ? 0.0 : kp * (jump[i] - seated[i])).margin(1e-12));
     }
   }
 }
@@ -160,7 +168,8 @@ TEST_CASE("SagittalHumanoid: seated with constant targets stays seated 10 s", "[
   CHECK(maxPitchChange < 0.01);
 }
 
-TEST_CASE("SagittalHumanoid: the scripted stand-up stands within the URDF torque limits", "[simbody][plant]") {
+TEST_CASE("SagittalHumanoid: the scripted stand-up stands within the URDF torque limits",
+          "[simbody][plant]") {
   SagittalHumanoid plant(hoap1(), chairOptions());
   const Eigen::Vector3d seated = plant.sagittalOptions().initialAngles;
   const Eigen::VectorXd& limit = plant.effortLimits();
@@ -240,7 +249,8 @@ TEST_CASE("SagittalHumanoid: same commands give bit-identical trajectories", "[s
   CHECK(run(a) == first);
 }
 
-TEST_CASE("SagittalHumanoid: NaN and out-of-range targets are rejected before integration", "[simbody][plant]") {
+TEST_CASE("SagittalHumanoid: NaN and out-of-range targets are rejected before integration",
+          "[simbody][plant]") {
   SagittalHumanoid plant(hoap1(), chairOptions());
   const Eigen::Vector3d targets = plant.sagittalOptions().initialAngles;
   REQUIRE(plant.step(targets));
@@ -266,7 +276,8 @@ TEST_CASE("SagittalHumanoid: NaN and out-of-range targets are rejected before in
   CHECK(after == before);
 }
 
-TEST_CASE("SagittalHumanoid: pressures sum to the feet's floor load, CSV export", "[simbody][plant]") {
+TEST_CASE("SagittalHumanoid: pressures sum to the feet's floor load, CSV export",
+          "[simbody][plant]") {
   SagittalHumanoid plant(hoap1(), chairOptions());
   Eigen::VectorXd p;
   plant.pressures(p);
@@ -291,7 +302,8 @@ TEST_CASE("SagittalHumanoid: pressures sum to the feet's floor load, CSV export"
   std::getline(in, header);
   CHECK(header ==
         "t,base_x,base_y,base_z,base_roll,base_pitch,base_yaw,hip_pitch,knee,ankle_pitch,"
-        "floor_trunk,floor_thighs,floor_shanks,floor_feet,seat_trunk,seat_thighs,seat_shanks,seat_feet");
+        "floor_trunk,floor_thighs,floor_shanks,floor_feet,seat_trunk,seat_thighs,seat_shanks,seat_"
+        "feet");
   int rows = 0;
   while (std::getline(in, line)) ++rows;
   CHECK(rows == 11);

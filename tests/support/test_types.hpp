@@ -38,10 +38,10 @@ struct Tolerance<float> {
   static constexpr double finiteDifference = 2e-2;
 };
 
-using AllConfigs = std::tuple<Config<1, float>, Config<1, double>, Config<2, float>,
-                              Config<2, double>, Config<8, float>, Config<8, double>,
-                              Config<20, float>, Config<20, double>, Config<Dynamic, float>,
-                              Config<Dynamic, double>>;
+using AllConfigs =
+    std::tuple<Config<1, float>, Config<1, double>, Config<2, float>, Config<2, double>,
+               Config<8, float>, Config<8, double>, Config<20, float>, Config<20, double>,
+               Config<Dynamic, float>, Config<Dynamic, double>>;
 
 /// The seed for a random test: AEGSBFN_TEST_SEED from the environment if
 /// set, else the given default. Printed, so a failure can be replayed.

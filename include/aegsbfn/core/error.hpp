@@ -54,8 +54,7 @@ class ProblemList {
   /// Adds a problem unless lo <= value <= hi.
   template <class T>
   void requireInRange(std::string_view name, T value, T lo, T hi) {
-    if (!(value >= lo && value <= hi))
-      add(name, " must be in [", lo, ", ", hi, "], got ", value);
+    if (!(value >= lo && value <= hi)) add(name, " must be in [", lo, ", ", hi, "], got ", value);
   }
 
   /// Adds a problem unless value is finite.

@@ -92,7 +92,8 @@ class AeGsbfnGrowth {
     Scalar largest = Scalar(0);
     const auto age = net.unitAgeSteps();
     for (Index i = 0; i < n; ++i) {
-      if (xi(i) > Scalar(params_.xiMax) && age(i) > tEraseSteps_ && (victim < 0 || xi(i) > largest)) {
+      if (xi(i) > Scalar(params_.xiMax) && age(i) > tEraseSteps_ &&
+          (victim < 0 || xi(i) > largest)) {
         victim = i;
         largest = xi(i);
       }

@@ -24,9 +24,9 @@ namespace aegsbfn {
 
 /// What a policy did in one step.
 struct GrowthEvent {
-  bool allocated = false;        ///< a unit was added (at index allocatedUnit)
-  bool eliminated = false;       ///< a unit was removed
-  bool refused = false;          ///< an allocation was wanted but the network is full
+  bool allocated = false;   ///< a unit was added (at index allocatedUnit)
+  bool eliminated = false;  ///< a unit was removed
+  bool refused = false;     ///< an allocation was wanted but the network is full
   Index allocatedUnit = -1;
   std::uint64_t eliminatedUnitId = 0;
 };
@@ -59,8 +59,7 @@ void allocateUnit(Net& net, const Eigen::MatrixBase<Derived>& state, GrowthEvent
 template <class P, class Net>
 concept GrowthPolicyFor = requires(P& policy, const P& cpolicy, Net& net,
                                    const typename Net::StateVector& state,
-                                   const typename Net::Workspace& ws,
-                                   typename Net::ScalarType h) {
+                                   const typename Net::Workspace& ws, typename Net::ScalarType h) {
   /// Called at the start of each trial (AE-GSBFN resets the activation traces).
   { policy.beginTrial(net) } -> std::same_as<void>;
   /// Called once per control step, after the learning updates.

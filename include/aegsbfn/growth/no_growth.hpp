@@ -64,16 +64,16 @@ Index placeGrid(GaussianSoftmaxNetwork<StateDim, OutDim, Scalar>& net,
     total *= double(counts[k]);
   }
   if (total + double(net.units()) > double(net.params().maxUnits))
-    throwInvalidArgument("placeGrid", "a grid of ", total, " units exceeds maxUnits = ",
-                         net.params().maxUnits);
+    throwInvalidArgument("placeGrid", "a grid of ", total,
+                         " units exceeds maxUnits = ", net.params().maxUnits);
   std::vector<Index> digit(n, 0);
   typename GaussianSoftmaxNetwork<StateDim, OutDim, Scalar>::StateVector c(n);
   for (Index added = 0; added < Index(total); ++added) {
     for (Index k = 0; k < n; ++k)
-      c(k) = counts[k] == 1             ? (lower(k) + upper(k)) / 2
-             : digit[k] == counts[k] - 1 ? upper(k)  // lower + (upper - lower) may miss it
-                                         : lower(k) + (upper(k) - lower(k)) * Scalar(digit[k]) /
-                                                          Scalar(counts[k] - 1);
+      c(k) = counts[k] == 1 ? (lower(k) + upper(k)) / 2
+             : digit[k] == counts[k] - 1
+                 ? upper(k)  // lower + (upper - lower) may miss it
+                 : lower(k) + (upper(k) - lower(k)) * Scalar(digit[k]) / Scalar(counts[k] - 1);
     net.addUnit(c);
     for (Index k = 0; k < n; ++k) {  // odometer increment
       if (++digit[k] < counts[k]) break;

@@ -33,34 +33,46 @@ namespace aegsbfn {
 /// Why a hardware call did not do what was asked.
 enum class HardwareStatusCode {
   Ok,
-  NotConfigured,      ///< configure() has not succeeded yet
-  NotActive,          ///< write() before activate() or after deactivate()
-  SizeMismatch,       ///< command vector length != number of joints
-  NonFiniteCommand,   ///< NaN or Inf in a command entry
-  OutOfRange,         ///< a target outside the joint's position (or velocity) limits
-  SimulationFailure,  ///< the simulator failed (e.g. an integrator exception)
-  DeviceFault,        ///< a real device reported a fault
-  Held,               ///< a safety layer wrote its hold command instead of this one
-  InvalidPeriod,      ///< a control period that is not finite and > 0
-  Timeout,            ///< a device did not answer in time
-  CommunicationError, ///< a corrupted or malformed answer (CRC, length, framing)
+  NotConfigured,       ///< configure() has not succeeded yet
+  NotActive,           ///< write() before activate() or after deactivate()
+  SizeMismatch,        ///< command vector length != number of joints
+  NonFiniteCommand,    ///< NaN or Inf in a command entry
+  OutOfRange,          ///< a target outside the joint's position (or velocity) limits
+  SimulationFailure,   ///< the simulator failed (e.g. an integrator exception)
+  DeviceFault,         ///< a real device reported a fault
+  Held,                ///< a safety layer wrote its hold command instead of this one
+  InvalidPeriod,       ///< a control period that is not finite and > 0
+  Timeout,             ///< a device did not answer in time
+  CommunicationError,  ///< a corrupted or malformed answer (CRC, length, framing)
 };
 
 /// The short name of a status code ("non_finite_command", ...).
 [[nodiscard]] constexpr std::string_view toString(HardwareStatusCode c) noexcept {
   switch (c) {
-    case HardwareStatusCode::Ok: return "ok";
-    case HardwareStatusCode::NotConfigured: return "not_configured";
-    case HardwareStatusCode::NotActive: return "not_active";
-    case HardwareStatusCode::SizeMismatch: return "size_mismatch";
-    case HardwareStatusCode::NonFiniteCommand: return "non_finite_command";
-    case HardwareStatusCode::OutOfRange: return "out_of_range";
-    case HardwareStatusCode::SimulationFailure: return "simulation_failure";
-    case HardwareStatusCode::DeviceFault: return "device_fault";
-    case HardwareStatusCode::Held: return "held";
-    case HardwareStatusCode::InvalidPeriod: return "invalid_period";
-    case HardwareStatusCode::Timeout: return "timeout";
-    case HardwareStatusCode::CommunicationError: return "communication_error";
+    case HardwareStatusCode::Ok:
+      return "ok";
+    case HardwareStatusCode::NotConfigured:
+      return "not_configured";
+    case HardwareStatusCode::NotActive:
+      return "not_active";
+    case HardwareStatusCode::SizeMismatch:
+      return "size_mismatch";
+    case HardwareStatusCode::NonFiniteCommand:
+      return "non_finite_command";
+    case HardwareStatusCode::OutOfRange:
+      return "out_of_range";
+    case HardwareStatusCode::SimulationFailure:
+      return "simulation_failure";
+    case HardwareStatusCode::DeviceFault:
+      return "device_fault";
+    case HardwareStatusCode::Held:
+      return "held";
+    case HardwareStatusCode::InvalidPeriod:
+      return "invalid_period";
+    case HardwareStatusCode::Timeout:
+      return "timeout";
+    case HardwareStatusCode::CommunicationError:
+      return "communication_error";
   }
   return "unknown";
 }
@@ -126,22 +138,21 @@ concept JointHardware = requires(H& h, const H& ch, JointState& state,
                                                          const Eigen::VectorXd& upper) {
   using C = HardwareStatusCode;
   if (command.positions.size() != n)
-    return HardwareStatus::failure(C::SizeMismatch,
-                                   concat("expected ", n, " target positions, got ",
-                                          command.positions.size()));
+    return HardwareStatus::failure(
+        C::SizeMismatch,
+        concat("expected ", n, " target positions, got ", command.positions.size()));
   if (command.velocities.size() != 0 && command.velocities.size() != n)
-    return HardwareStatus::failure(C::SizeMismatch,
-                                   concat("expected 0 or ", n, " target velocities, got ",
-                                          command.velocities.size()));
+    return HardwareStatus::failure(
+        C::SizeMismatch,
+        concat("expected 0 or ", n, " target velocities, got ", command.velocities.size()));
   if (command.feedforward.size() != 0 && command.feedforward.size() != n)
-    return HardwareStatus::failure(C::SizeMismatch,
-                                   concat("expected 0 or ", n, " feed-forward torques, got ",
-                                          command.feedforward.size()));
+    return HardwareStatus::failure(
+        C::SizeMismatch,
+        concat("expected 0 or ", n, " feed-forward torques, got ", command.feedforward.size()));
   const auto nonFinite = [&](const Eigen::VectorXd& v, const char* what) -> HardwareStatus {
     for (Index i = 0; i < v.size(); ++i)
       if (!std::isfinite(v[i]))
-        return HardwareStatus::failure(C::NonFiniteCommand,
-                                       concat(what, "[", i, "] is ", v[i]), i);
+        return HardwareStatus::failure(C::NonFiniteCommand, concat(what, "[", i, "] is ", v[i]), i);
     return {};
   };
   if (auto s = nonFinite(command.positions, "target position"); !s) return s;
@@ -151,9 +162,8 @@ concept JointHardware = requires(H& h, const H& ch, JointState& state,
     for (Index i = 0; i < n; ++i)
       if (command.positions[i] < lower[i] || command.positions[i] > upper[i])
         return HardwareStatus::failure(C::OutOfRange,
-                                       concat("target position[", i, "] = ",
-                                              command.positions[i], " rad is outside [",
-                                              lower[i], ", ", upper[i], "]"),
+                                       concat("target position[", i, "] = ", command.positions[i],
+                                              " rad is outside [", lower[i], ", ", upper[i], "]"),
                                        i);
   return {};
 }

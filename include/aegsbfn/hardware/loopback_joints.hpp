@@ -32,8 +32,7 @@ class LoopbackJoints {
   /// @param lower,upper optional position limits, rad (empty: no limit check)
   explicit LoopbackJoints(std::vector<std::string> names, double step = 0.01,
                           Eigen::VectorXd lower = {}, Eigen::VectorXd upper = {})
-      : names_(std::move(names)), lower_(std::move(lower)), upper_(std::move(upper)),
-        step_(step) {
+      : names_(std::move(names)), lower_(std::move(lower)), upper_(std::move(upper)), step_(step) {
     ProblemList problems("LoopbackJoints");
     if (names_.empty()) problems.add("expected at least one joint name");
     for (std::size_t i = 0; i < names_.size(); ++i)
@@ -91,8 +90,7 @@ class LoopbackJoints {
   void setTime(double t) noexcept { state_.timestamp = t; }
   void setStep(double step) {
     if (!(step > 0.0 && std::isfinite(step)))
-      throwInvalidArgument("LoopbackJoints::setStep", "step must be finite and > 0, got ",
-                           step);
+      throwInvalidArgument("LoopbackJoints::setStep", "step must be finite and > 0, got ", step);
     step_ = step;
   }
   [[nodiscard]] double step() const noexcept { return step_; }

@@ -29,8 +29,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <filesystem>
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -60,14 +60,17 @@ template <int S, int A, class AG, class CG, class N, class Scalar>
 [[nodiscard]] std::vector<NamedValue> agentHyperParameters(
     const ActorCritic<S, A, AG, CG, N, Scalar>& agent) {
   const auto& p = agent.params();
-  std::vector<NamedValue> out{{"gamma", p.gamma}, {"alpha", p.alpha}, {"beta", p.beta},
-                              {"lambda", p.lambda}, {"dt", p.dt}};
-  for (std::size_t j = 0; j < p.uMax.size(); ++j) out.push_back({concat("u_max[", j, "]"), p.uMax[j]});
+  std::vector<NamedValue> out{
+      {"gamma", p.gamma}, {"alpha", p.alpha}, {"beta", p.beta}, {"lambda", p.lambda}, {"dt", p.dt}};
+  for (std::size_t j = 0; j < p.uMax.size(); ++j)
+    out.push_back({concat("u_max[", j, "]"), p.uMax[j]});
   out.push_back({"trace_order", p.traceOrder == TraceUpdateOrder::AfterValueUpdate ? 0.0 : 1.0});
   out.push_back({"actor_network.max_units", double(agent.actorNetwork().params().maxUnits)});
-  out.push_back({"actor_network.initial_capacity", double(agent.actorNetwork().params().initialCapacity)});
+  out.push_back(
+      {"actor_network.initial_capacity", double(agent.actorNetwork().params().initialCapacity)});
   out.push_back({"critic_network.max_units", double(agent.criticNetwork().params().maxUnits)});
-  out.push_back({"critic_network.initial_capacity", double(agent.criticNetwork().params().initialCapacity)});
+  out.push_back(
+      {"critic_network.initial_capacity", double(agent.criticNetwork().params().initialCapacity)});
   GrowthCodec<AG>::parameters(agent.actorGrowth(), "actor_growth", out);
   GrowthCodec<CG>::parameters(agent.criticGrowth(), "critic_growth", out);
   NoiseCodec<N>::parameters(agent.noise(), out);
@@ -132,11 +135,12 @@ void decodeAgentCheckpoint(std::span<const std::uint8_t> bytes, const std::strin
   detail::checkScalar<Scalar>(c);
   if (c.header.stateDim != std::uint32_t(target.stateDim()) ||
       c.header.actionDim != std::uint32_t(target.actionDim()))
-    fail("header.state_dim", concat("the file's agent maps ", c.header.stateDim, " -> ",
-                                    c.header.actionDim, ", the target maps ", target.stateDim(),
-                                    " -> ", target.actionDim()));
+    fail("header.state_dim",
+         concat("the file's agent maps ", c.header.stateDim, " -> ", c.header.actionDim,
+                ", the target maps ", target.stateDim(), " -> ", target.actionDim()));
   if (c.header.unitsPerNetwork.size() != 2)
-    fail("header.network_count", concat("expected 2 networks, got ", c.header.unitsPerNetwork.size()));
+    fail("header.network_count",
+         concat("expected 2 networks, got ", c.header.unitsPerNetwork.size()));
 
   const std::vector<NamedValue> want = agentHyperParameters(target);
   const auto& have = c.header.hyperParameters;
@@ -144,7 +148,8 @@ void decodeAgentCheckpoint(std::span<const std::uint8_t> bytes, const std::strin
     if (k >= have.size())
       fail(concat("header.hyper_parameter '", want[k].name, "'"), "missing in the file");
     if (k >= want.size())
-      fail(concat("header.hyper_parameter '", have[k].name, "'"), "the target agent has no such parameter");
+      fail(concat("header.hyper_parameter '", have[k].name, "'"),
+           "the target agent has no such parameter");
     if (have[k].name != want[k].name)
       fail(concat("header.hyper_parameter[", k, "]"),
            concat("the file has '", have[k].name, "', the target has '", want[k].name, "'"));
@@ -170,9 +175,9 @@ void decodeAgentCheckpoint(std::span<const std::uint8_t> bytes, const std::strin
                                    target.stateDim(), " -> ", target.actionDim()));
   if (std::uint32_t(actor.units()) != c.header.unitsPerNetwork[0] ||
       std::uint32_t(critic.units()) != c.header.unitsPerNetwork[1])
-    fail("header.units", concat("header says ", c.header.unitsPerNetwork[0], " and ",
-                                c.header.unitsPerNetwork[1], " units, the records hold ",
-                                actor.units(), " and ", critic.units()));
+    fail("header.units",
+         concat("header says ", c.header.unitsPerNetwork[0], " and ", c.header.unitsPerNetwork[1],
+                " units, the records hold ", actor.units(), " and ", critic.units()));
   // The records carry their own capacity settings; they must be the target's
   // (the header's copies were compared above), or a load would silently
   // change the agent's configuration.

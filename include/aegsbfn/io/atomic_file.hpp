@@ -60,13 +60,14 @@ inline void writeFileAtomically(const std::filesystem::path& path,
                .string();
     fd = fs.createExclusive(temp);
   }
-  if (fd < 0) detail::throwSystemError(fd, concat("writeFileAtomically: cannot create '", temp, "'"));
+  if (fd < 0)
+    detail::throwSystemError(fd, concat("writeFileAtomically: cannot create '", temp, "'"));
 
   const auto abandon = [&](int err, const char* step, bool open) {
     if (open) fs.close(fd);
     fs.unlink(temp);
-    detail::throwSystemError(err, concat("writeFileAtomically: ", step, " of '", temp,
-                                         "' failed (", path.string(), " is unchanged)"));
+    detail::throwSystemError(err, concat("writeFileAtomically: ", step, " of '", temp, "' failed (",
+                                         path.string(), " is unchanged)"));
   };
   std::size_t done = 0;
   while (done < bytes.size()) {
@@ -82,15 +83,15 @@ inline void writeFileAtomically(const std::filesystem::path& path,
 
   const int dfd = fs.openDirectory(dir.string());
   if (dfd < 0)
-    detail::throwSystemError(dfd, concat("writeFileAtomically: cannot open directory '",
-                                         dir.string(), "' to fsync it (", path.string(),
-                                         " was replaced, durability unconfirmed)"));
+    detail::throwSystemError(
+        dfd, concat("writeFileAtomically: cannot open directory '", dir.string(), "' to fsync it (",
+                    path.string(), " was replaced, durability unconfirmed)"));
   const int r = fs.fsync(dfd);
   fs.close(dfd);
   if (r < 0)
-    detail::throwSystemError(r, concat("writeFileAtomically: fsync of directory '", dir.string(),
-                                       "' failed (", path.string(),
-                                       " was replaced, durability unconfirmed)"));
+    detail::throwSystemError(
+        r, concat("writeFileAtomically: fsync of directory '", dir.string(), "' failed (",
+                  path.string(), " was replaced, durability unconfirmed)"));
 }
 
 /// Reads a whole file; std::system_error if it cannot be opened or read.

@@ -89,8 +89,7 @@ class ByteReader {
 
   /// Throws unless every byte has been consumed.
   void expectEnd(std::string_view what) const {
-    if (remaining() != 0)
-      fail(what, offset(), concat(remaining(), " unexpected trailing bytes"));
+    if (remaining() != 0) fail(what, offset(), concat(remaining(), " unexpected trailing bytes"));
   }
 
   [[noreturn]] void fail(std::string_view field, std::int64_t at, std::string problem) const {

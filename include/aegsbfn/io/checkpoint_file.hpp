@@ -65,7 +65,7 @@ struct FormatVersion {
 /// The format this build writes; it reads every 1.x.
 inline constexpr FormatVersion checkpointFormat{1, 0};
 
-inline constexpr std::array<std::uint8_t, 8> checkpointMagic{0x89, 'A', 'E', 'G',
+inline constexpr std::array<std::uint8_t, 8> checkpointMagic{0x89, 'A',  'E',  'G',
                                                              'C',  0x0D, 0x0A, 0x1A};
 inline constexpr std::uint32_t endiannessMarker = 0x01020304U;
 inline constexpr std::size_t preambleSize = 32;
@@ -108,17 +108,17 @@ struct NamedStream {
 
 /// The self-describing header, written field by field in this order.
 struct CheckpointHeader {
-  Version library = version;               ///< library that wrote the file
+  Version library = version;                ///< library that wrote the file
   ScalarCode scalar = ScalarCode::Float64;  ///< network scalar type
   std::uint8_t scalarSize = 8;              ///< sizeof(Scalar)
   std::string algorithm;                    ///< e.g. "gsbfn-network", "actor-critic/ae-gsbfn"
   std::uint32_t stateDim = 0;
-  std::uint32_t actionDim = 0;              ///< output dimension for a network checkpoint
+  std::uint32_t actionDim = 0;  ///< output dimension for a network checkpoint
   std::vector<std::uint32_t> unitsPerNetwork;
   std::vector<NamedValue> hyperParameters;
-  std::uint64_t trials = 0;                 ///< training counters
+  std::uint64_t trials = 0;  ///< training counters
   std::uint64_t steps = 0;
-  std::vector<NamedStream> randomStreams;   ///< RNG engine states
+  std::vector<NamedStream> randomStreams;  ///< RNG engine states
 };
 
 /// One tagged payload section.
@@ -204,11 +204,10 @@ struct Checkpoint {
   flags += " AVX";
 #endif
   info.emplace_back("build_flags", flags);
-  info.emplace_back("eigen_version",
-                    concat(EIGEN_WORLD_VERSION, ".", EIGEN_MAJOR_VERSION, ".", EIGEN_MINOR_VERSION));
+  info.emplace_back("eigen_version", concat(EIGEN_WORLD_VERSION, ".", EIGEN_MAJOR_VERSION, ".",
+                                            EIGEN_MINOR_VERSION));
   utsname u{};
-  if (uname(&u) == 0)
-    info.emplace_back("os", concat(u.sysname, " ", u.release, " ", u.machine));
+  if (uname(&u) == 0) info.emplace_back("os", concat(u.sysname, " ", u.release, " ", u.machine));
   info.emplace_back("created_unix_time", concat(static_cast<long long>(std::time(nullptr))));
   return info;
 }
@@ -276,8 +275,7 @@ inline CheckpointHeader readHeader(ByteReader& r, bool exactLength) {
   at = r.offset();
   h.actionDim = r.u32("header.action_dim");
   if (h.actionDim == 0 || h.actionDim > L::maxDimension)
-    r.fail("header.action_dim", at,
-           concat("expected 1..", L::maxDimension, ", got ", h.actionDim));
+    r.fail("header.action_dim", at, concat("expected 1..", L::maxDimension, ", got ", h.actionDim));
   at = r.offset();
   const std::uint32_t networks = r.u32("header.network_count");
   if (networks > L::maxNetworks)
@@ -312,7 +310,8 @@ inline CheckpointHeader readHeader(ByteReader& r, bool exactLength) {
   at = r.offset();
   const std::uint32_t streams = r.u32("header.random_stream_count");
   if (streams > L::maxStreams)
-    r.fail("header.random_stream_count", at, concat("expected <= ", L::maxStreams, ", got ", streams));
+    r.fail("header.random_stream_count", at,
+           concat("expected <= ", L::maxStreams, ", got ", streams));
   r.require("header.random_streams", std::size_t(streams) * 36);
   for (std::uint32_t k = 0; k < streams; ++k) {
     NamedStream s;
@@ -379,7 +378,8 @@ inline std::vector<std::pair<std::string, std::string>> parseInfo(std::string_vi
 
   std::string text;
   for (const auto& [k, v] : c.info) {
-    if (k.empty() || k.find_first_of("\n=") != std::string::npos || v.find('\n') != std::string::npos)
+    if (k.empty() || k.find_first_of("\n=") != std::string::npos ||
+        v.find('\n') != std::string::npos)
       throwInvalidArgument("encodeCheckpoint", "info entry '", k, "' has a newline or '='");
     text += k + " = " + v + "\n";
   }
@@ -428,8 +428,8 @@ inline std::vector<std::pair<std::string, std::string>> parseInfo(std::string_vi
   format.minor = r.u16("format_version.minor");
   if (format.major > checkpointFormat.major || format.major == 0)
     r.fail("format_version", 8,
-           concat("file format ", format.major, ".", format.minor, ", this build reads <= ",
-                  checkpointFormat.major, ".*"));
+           concat("file format ", format.major, ".", format.minor,
+                  ", this build reads <= ", checkpointFormat.major, ".*"));
   const std::uint32_t marker = r.u32("endianness_marker");
   if (marker != endiannessMarker)
     r.fail("endianness_marker", 12,

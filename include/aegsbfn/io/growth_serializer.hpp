@@ -72,7 +72,9 @@ struct GrowthCodec<AGsbfnGrowth> {
                          std::vector<NamedValue>& out) {
     allocationParameters(g.params().allocation, prefix, out);
   }
-  static void write(ByteWriter& w, const AGsbfnGrowth& g) { writeGrowthCounters(w, g.state().counters); }
+  static void write(ByteWriter& w, const AGsbfnGrowth& g) {
+    writeGrowthCounters(w, g.state().counters);
+  }
   static State read(ByteReader& r, std::string_view prefix) {
     State s;
     s.counters = readGrowthCounters(r, prefix);

@@ -70,12 +70,26 @@ inline void parseMonitorJson(std::string_view s, const std::string& source, Moni
         if (i >= s.size()) fail("unterminated escape");
         const char e = s[i++];
         switch (e) {
-          case '"': case '\\': case '/': c = e; break;
-          case 'n': c = '\n'; break;
-          case 't': c = '\t'; break;
-          case 'r': c = '\r'; break;
-          case 'b': c = '\b'; break;
-          case 'f': c = '\f'; break;
+          case '"':
+          case '\\':
+          case '/':
+            c = e;
+            break;
+          case 'n':
+            c = '\n';
+            break;
+          case 't':
+            c = '\t';
+            break;
+          case 'r':
+            c = '\r';
+            break;
+          case 'b':
+            c = '\b';
+            break;
+          case 'f':
+            c = '\f';
+            break;
           case 'u': {
             unsigned code = 0;
             if (i + 4 > s.size() ||
@@ -86,7 +100,8 @@ inline void parseMonitorJson(std::string_view s, const std::string& source, Moni
             c = char(code);
             break;
           }
-          default: fail(concat("unknown escape \\", e));
+          default:
+            fail(concat("unknown escape \\", e));
         }
       }
       out += c;
@@ -185,7 +200,8 @@ T parseField(std::string_view text, const std::string& source, std::size_t line,
   detail::parseMonitorJson(line.substr(1), source, log);
   if (!nextLine(line)) detail::monitorError(source, 2, "missing header");
   if (line != monitorHeader)
-    detail::monitorError(source, 2, concat("expected header '", monitorHeader, "', got '", line, "'"));
+    detail::monitorError(source, 2,
+                         concat("expected header '", monitorHeader, "', got '", line, "'"));
   while (nextLine(line)) {
     std::string_view fields[9];
     int n = 0;
@@ -205,12 +221,16 @@ T parseField(std::string_view text, const std::string& source, std::size_t line,
     row.trial = detail::parseField<std::uint64_t>(fields[3], source, lineNo, 4, "trial");
     const int success = detail::parseField<int>(fields[4], source, lineNo, 5, "success");
     if (success != 0 && success != 1)
-      detail::monitorError(source, lineNo, concat("column 5 (success): expected 0 or 1, got ", success));
+      detail::monitorError(source, lineNo,
+                           concat("column 5 (success): expected 0 or 1, got ", success));
     row.success = success == 1;
     row.actorUnits = detail::parseField<std::int64_t>(fields[5], source, lineNo, 6, "actor_units");
-    row.criticUnits = detail::parseField<std::int64_t>(fields[6], source, lineNo, 7, "critic_units");
-    row.allocations = detail::parseField<std::uint64_t>(fields[7], source, lineNo, 8, "allocations");
-    row.eliminations = detail::parseField<std::uint64_t>(fields[8], source, lineNo, 9, "eliminations");
+    row.criticUnits =
+        detail::parseField<std::int64_t>(fields[6], source, lineNo, 7, "critic_units");
+    row.allocations =
+        detail::parseField<std::uint64_t>(fields[7], source, lineNo, 8, "allocations");
+    row.eliminations =
+        detail::parseField<std::uint64_t>(fields[8], source, lineNo, 9, "eliminations");
     log.rows.push_back(row);
   }
   return log;
@@ -242,7 +262,8 @@ inline MonitorLog truncateMonitor(const std::filesystem::path& path, std::uint64
   MonitorLog log = readMonitor(path, MonitorTail::DropTorn);
   std::erase_if(log.rows, [&](const MonitorRow& r) { return r.trial > keepTrials; });
   const std::string text = formatMonitor(log);
-  writeFileAtomically(path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()), fs);
+  writeFileAtomically(
+      path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()), fs);
   return log;
 }
 

@@ -10,15 +10,15 @@
 namespace aegsbfn::io {
 
 struct MonitorRow {
-  double r = 0.0;                 ///< return of the trial (sum of rewards)
-  std::int64_t l = 0;             ///< length of the trial in control steps
-  double t = 0.0;                 ///< s since t_start when the trial ended (wall clock)
-  std::uint64_t trial = 0;        ///< trial number, 1-based
-  bool success = false;           ///< the task's success() at the end of the trial
-  std::int64_t actorUnits = 0;    ///< units in the actor network at the end of the trial
-  std::int64_t criticUnits = 0;   ///< units in the critic network at the end of the trial
-  std::uint64_t allocations = 0;  ///< units allocated during the trial (both networks)
-  std::uint64_t eliminations = 0; ///< units eliminated during the trial (both networks)
+  double r = 0.0;                  ///< return of the trial (sum of rewards)
+  std::int64_t l = 0;              ///< length of the trial in control steps
+  double t = 0.0;                  ///< s since t_start when the trial ended (wall clock)
+  std::uint64_t trial = 0;         ///< trial number, 1-based
+  bool success = false;            ///< the task's success() at the end of the trial
+  std::int64_t actorUnits = 0;     ///< units in the actor network at the end of the trial
+  std::int64_t criticUnits = 0;    ///< units in the critic network at the end of the trial
+  std::uint64_t allocations = 0;   ///< units allocated during the trial (both networks)
+  std::uint64_t eliminations = 0;  ///< units eliminated during the trial (both networks)
 
   friend bool operator==(const MonitorRow&, const MonitorRow&) = default;
 };

@@ -51,10 +51,10 @@ inline void addCounterInfo(Checkpoint& c, const TrainingCounters& counters) {
 template <class Scalar>
 void checkScalar(const Checkpoint& c) {
   if (c.header.scalar != scalarCodeOf<Scalar>)
-    throw CheckpointError(c.source, "header.scalar_type", 38,
-                          concat("the file holds ", scalarName(c.header.scalar),
-                                 " parameters, this model uses ",
-                                 scalarName(scalarCodeOf<Scalar>)));
+    throw CheckpointError(
+        c.source, "header.scalar_type", 38,
+        concat("the file holds ", scalarName(c.header.scalar), " parameters, this model uses ",
+               scalarName(scalarCodeOf<Scalar>)));
 }
 
 inline void checkAlgorithm(const Checkpoint& c, std::string_view expected) {
@@ -105,11 +105,11 @@ template <class Net>
   if (std::uint32_t(net.units()) != c.header.unitsPerNetwork[0] ||
       std::uint32_t(net.stateDim()) != c.header.stateDim ||
       std::uint32_t(net.outDim()) != c.header.actionDim)
-    throw CheckpointError(source, "header.units", CheckpointError::noOffset,
-                          concat("header says ", c.header.stateDim, " -> ", c.header.actionDim,
-                                 " with ", c.header.unitsPerNetwork[0],
-                                 " units, the network record has ", net.stateDim(), " -> ",
-                                 net.outDim(), " with ", net.units()));
+    throw CheckpointError(
+        source, "header.units", CheckpointError::noOffset,
+        concat("header says ", c.header.stateDim, " -> ", c.header.actionDim, " with ",
+               c.header.unitsPerNetwork[0], " units, the network record has ", net.stateDim(),
+               " -> ", net.outDim(), " with ", net.units()));
   return net;
 }
 

@@ -117,7 +117,8 @@ template <class Net>
   const std::uint32_t stateDim = r.u32(field("state_dim"));
   if (stateDim == 0 || stateDim > L::maxDimension)
     r.fail(field("state_dim"), at, concat("expected 1..", L::maxDimension, ", got ", stateDim));
-  if (Net::StateDimAtCompileTime != Dynamic && stateDim != std::uint32_t(Net::StateDimAtCompileTime))
+  if (Net::StateDimAtCompileTime != Dynamic &&
+      stateDim != std::uint32_t(Net::StateDimAtCompileTime))
     r.fail(field("state_dim"), at,
            concat("this network type has state dimension ", Net::StateDimAtCompileTime,
                   ", the file has ", stateDim));
@@ -131,7 +132,8 @@ template <class Net>
                   ", the file has ", outDim));
   at = r.offset();
   const std::uint8_t kind = r.u8(field("shape_kind"));
-  if (kind > 1) r.fail(field("shape_kind"), at, concat("expected 0 (diagonal) or 1 (full), got ", int(kind)));
+  if (kind > 1)
+    r.fail(field("shape_kind"), at, concat("expected 0 (diagonal) or 1 (full), got ", int(kind)));
   const std::size_t shapeCount = kind == 0 ? stateDim : std::size_t(stateDim) * stateDim;
   r.require(field("shape"), shapeCount * sizeof(Scalar));
   at = r.offset();
@@ -143,13 +145,15 @@ template <class Net>
         const std::int64_t entryAt = r.offset();
         d(k) = r.finite<Scalar>(field("shape"));
         if (!(d(k) > Scalar(0)))
-          r.fail(concat(p, ".shape[", k, "]"), entryAt, concat("expected a width entry > 0, got ", d(k)));
+          r.fail(concat(p, ".shape[", k, "]"), entryAt,
+                 concat("expected a width entry > 0, got ", d(k)));
       }
       shape.emplace(Net::Shape::diagonal(d));
     } else {
       MatrixX<Scalar> m(stateDim, stateDim);
       for (std::uint32_t c = 0; c < stateDim; ++c)
-        for (std::uint32_t row = 0; row < stateDim; ++row) m(row, c) = r.finite<Scalar>(field("shape"));
+        for (std::uint32_t row = 0; row < stateDim; ++row)
+          m(row, c) = r.finite<Scalar>(field("shape"));
       shape.emplace(Net::Shape::full(m));
     }
   } catch (const std::invalid_argument& e) {
@@ -164,7 +168,8 @@ template <class Net>
   at = r.offset();
   params.initialCapacity = Index(r.i64(field("initial_capacity")));
   const double slots = double(params.initialCapacity) * double(stateDim + outDim);
-  if (params.initialCapacity < 0 || params.initialCapacity > Index(L::maxUnits) || slots > double(1 << 28))
+  if (params.initialCapacity < 0 || params.initialCapacity > Index(L::maxUnits) ||
+      slots > double(1 << 28))
     r.fail(field("initial_capacity"), at,
            concat("expected 0..", L::maxUnits, " (and capacity x dims <= 2^28), got ",
                   params.initialCapacity));
@@ -172,12 +177,15 @@ template <class Net>
   const std::uint32_t units = r.u32(field("units"));
   if (units > L::maxUnits || Index(units) > params.maxUnits)
     r.fail(field("units"), at,
-           concat("expected <= max_units = ", params.maxUnits, " (and <= ", L::maxUnits, "), got ", units));
+           concat("expected <= max_units = ", params.maxUnits, " (and <= ", L::maxUnits, "), got ",
+                  units));
   const std::int64_t nextIdAt = r.offset();
   const std::uint64_t nextId = r.u64(field("next_unit_id"));
   const std::uint64_t refused = r.u64(field("refused_allocations"));
-  const std::size_t perUnit = 16 + sizeof(Scalar) * (1 + std::size_t(stateDim) + 2 * std::size_t(outDim));
-  r.require(concat(p, ".units (", units, " records of ", perUnit, " bytes)"), std::size_t(units) * perUnit);
+  const std::size_t perUnit =
+      16 + sizeof(Scalar) * (1 + std::size_t(stateDim) + 2 * std::size_t(outDim));
+  r.require(concat(p, ".units (", units, " records of ", perUnit, " bytes)"),
+            std::size_t(units) * perUnit);
 
   Net net(std::move(*shape), Index(outDim), params);
   typename Net::StateVector c(stateDim);
@@ -198,7 +206,8 @@ template <class Net>
     if (!(xi >= Scalar(0))) r.fail(u + ".activation_trace", at, concat("expected >= 0, got ", xi));
     for (std::uint32_t k = 0; k < stateDim; ++k) c(k) = r.finite<Scalar>(u + ".centre");
     const Index index = *net.addUnit(c);  // units <= maxUnits was checked
-    for (std::uint32_t k = 0; k < outDim; ++k) net.weights(index)(k) = r.finite<Scalar>(u + ".weights");
+    for (std::uint32_t k = 0; k < outDim; ++k)
+      net.weights(index)(k) = r.finite<Scalar>(u + ".weights");
     for (std::uint32_t k = 0; k < outDim; ++k)
       net.eligibility()(index, k) = r.finite<Scalar>(u + ".eligibility");
     net.activationTrace()(index) = xi;

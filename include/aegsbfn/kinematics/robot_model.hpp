@@ -49,43 +49,43 @@ struct Pose {
 
 /// Mass properties of a link, about its centre of mass.
 struct Inertial {
-  double mass = 0.0;                                        ///< kg
-  Pose origin;                                              ///< COM frame in the link frame
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();        ///< kg m^2, in the COM frame
+  double mass = 0.0;                                  ///< kg
+  Pose origin;                                        ///< COM frame in the link frame
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< kg m^2, in the COM frame
 };
 
 /// A collision primitive attached to a link.
 struct CollisionShape {
   enum class Type { Sphere, Box };
   Type type = Type::Sphere;
-  std::string name;                                         ///< optional, from the URDF
-  Pose origin;                                              ///< in the link frame
-  double radius = 0.0;                                      ///< m, spheres
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();           ///< m, full box extents
+  std::string name;                                ///< optional, from the URDF
+  Pose origin;                                     ///< in the link frame
+  double radius = 0.0;                             ///< m, spheres
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< m, full box extents
 };
 
 struct Link {
   std::string name;
-  std::optional<Inertial> inertial;                         ///< absent for frame-only links
+  std::optional<Inertial> inertial;  ///< absent for frame-only links
   std::vector<CollisionShape> collisions;
 };
 
 struct JointLimits {
-  double lower = 0.0;                                       ///< rad
-  double upper = 0.0;                                       ///< rad
-  double velocity = 0.0;                                    ///< rad/s
-  double effort = 0.0;                                      ///< N m
+  double lower = 0.0;     ///< rad
+  double upper = 0.0;     ///< rad
+  double velocity = 0.0;  ///< rad/s
+  double effort = 0.0;    ///< N m
 };
 
 struct Joint {
   enum class Type { Revolute, Fixed };
   std::string name;
   Type type = Type::Fixed;
-  std::string parent;                                       ///< parent link name
-  std::string child;                                        ///< child link name
-  Pose origin;                                              ///< joint frame in the parent link
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();          ///< unit vector, joint frame
-  JointLimits limits;                                       ///< revolute joints only
+  std::string parent;                               ///< parent link name
+  std::string child;                                ///< child link name
+  Pose origin;                                      ///< joint frame in the parent link
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  ///< unit vector, joint frame
+  JointLimits limits;                               ///< revolute joints only
 };
 
 /// A robot as a tree: one root link, every other link the child of exactly
@@ -127,8 +127,8 @@ struct RobotModel {
     while (at != base) {
       const Joint* j = parentJoint(at);
       if (j == nullptr)
-        throwInvalidArgument("RobotModel::pathBetween", "link '", tip,
-                             "' is not below link '", base, "'");
+        throwInvalidArgument("RobotModel::pathBetween", "link '", tip, "' is not below link '",
+                             base, "'");
       reversed.push_back(j);
       at = j->parent;
     }

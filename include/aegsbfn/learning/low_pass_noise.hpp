@@ -60,9 +60,7 @@ class LowPassNoise {
   }
 
   /// Zeroes the filter (allocates only when the action dimension changes).
-  void beginTrial(Index actionDim) {
-    state_.filter.setZero(actionDim);
-  }
+  void beginTrial(Index actionDim) { state_.filter.setZero(actionDim); }
 
   /// @param rng the agent's stream; one normal() per action dimension.
   /// @param value V(s(t)) (not used).

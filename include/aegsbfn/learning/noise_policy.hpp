@@ -29,16 +29,16 @@ namespace aegsbfn {
 
 /// N is a noise policy that can fill action vectors of type ActionVector.
 template <class N, class ActionVector = Vector<double, Dynamic>>
-concept NoisePolicy =
-    std::movable<N> && requires(N& noise, const N& cnoise, RandomStream& rng, ActionVector& out,
-                                double value, Index actionDim, const typename N::State& state) {
-      typename N::State;
-      /// Called by the agent at the start of each trial.
-      { noise.beginTrial(actionDim) } -> std::same_as<void>;
-      /// n(t) into out; value is V(s(t)) from the critic.
-      { noise.sample(rng, value, out) } -> std::same_as<void>;
-      { cnoise.state() } -> std::convertible_to<typename N::State>;
-      { noise.restore(state) } -> std::same_as<void>;
-    };
+concept NoisePolicy = std::movable<N> &&
+    requires(N& noise, const N& cnoise, RandomStream& rng, ActionVector& out, double value,
+             Index actionDim, const typename N::State& state) {
+  typename N::State;
+  /// Called by the agent at the start of each trial.
+  { noise.beginTrial(actionDim) } -> std::same_as<void>;
+  /// n(t) into out; value is V(s(t)) from the critic.
+  { noise.sample(rng, value, out) } -> std::same_as<void>;
+  { cnoise.state() } -> std::convertible_to<typename N::State>;
+  { noise.restore(state) } -> std::same_as<void>;
+};
 
 }  // namespace aegsbfn

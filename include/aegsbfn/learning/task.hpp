@@ -28,10 +28,10 @@ namespace aegsbfn {
 /// @tparam StateT the task's state vector type.
 template <class StateT>
 struct Transition {
-  StateT next;              ///< s(t+1)
-  double reward = 0.0;      ///< r(t)
-  bool terminal = false;    ///< the trial failed (fell): no bootstrap from s(t+1)
-  bool truncated = false;   ///< the trial hit a limit: bootstrap from s(t+1)
+  StateT next;             ///< s(t+1)
+  double reward = 0.0;     ///< r(t)
+  bool terminal = false;   ///< the trial failed (fell): no bootstrap from s(t+1)
+  bool truncated = false;  ///< the trial hit a limit: bootstrap from s(t+1)
 };
 
 template <class T>

@@ -44,8 +44,7 @@ enum class TraceUpdateOrder {
 };
 
 [[nodiscard]] inline const char* toString(TraceUpdateOrder order) noexcept {
-  return order == TraceUpdateOrder::AfterValueUpdate ? "after-value-update"
-                                                     : "before-value-update";
+  return order == TraceUpdateOrder::AfterValueUpdate ? "after-value-update" : "before-value-update";
 }
 
 /// Critic hyper-parameters; defaults are the paper's (both experiments).

@@ -190,7 +190,8 @@ class GaussianSoftmaxNetwork {
       ++refused_;
       return std::nullopt;
     }
-    if (units_ == capacity()) reallocate(std::min(std::max<Index>(2 * capacity(), 8), params_.maxUnits));
+    if (units_ == capacity())
+      reallocate(std::min(std::max<Index>(2 * capacity(), 8), params_.maxUnits));
     const Index i = units_++;
     centres_.col(i) = c.template cast<Scalar>();
     StateVector scaled(stateDim());
@@ -232,8 +233,8 @@ class GaussianSoftmaxNetwork {
   void restoreCounters(std::uint64_t nextUnitId, std::uint64_t refused) {
     for (Index i = 0; i < units_; ++i)
       if (ids_(i) >= nextUnitId)
-        throwInvalidArgument("GaussianSoftmaxNetwork::restoreCounters", "next unit id ",
-                             nextUnitId, " is not above existing id ", ids_(i));
+        throwInvalidArgument("GaussianSoftmaxNetwork::restoreCounters", "next unit id ", nextUnitId,
+                             " is not above existing id ", ids_(i));
     nextId_ = nextUnitId;
     refused_ = refused;
   }
@@ -303,8 +304,8 @@ class GaussianSoftmaxNetwork {
  private:
   Index checked(Index i) const {
     if (i < 0 || i >= units_)
-      throwInvalidArgument("GaussianSoftmaxNetwork", "unit index ", i, " out of range [0, ",
-                           units_, ")");
+      throwInvalidArgument("GaussianSoftmaxNetwork", "unit index ", i, " out of range [0, ", units_,
+                           ")");
     return i;
   }
 
@@ -316,8 +317,8 @@ class GaussianSoftmaxNetwork {
                       Derived::RowsAtCompileTime == StateDim,
                   "GaussianSoftmaxNetwork: the state has the wrong compile-time size");
     if (s.size() != stateDim() || s.cols() != 1)
-      throwInvalidArgument(where, "expected a state of ", stateDim(), " entries, got ",
-                           s.rows(), "x", s.cols());
+      throwInvalidArgument(where, "expected a state of ", stateDim(), " entries, got ", s.rows(),
+                           "x", s.cols());
     if (!s.allFinite()) {
       Index bad = 0;
       while (std::isfinite(double(s(bad)))) ++bad;
@@ -347,8 +348,8 @@ class GaussianSoftmaxNetwork {
       BlockArray acc =
           (scaledCentres_.col(0).template segment<kBlock>(i).array() - scaledState(0)).square();
       for (Index k = 1; k < n; ++k)
-        acc += (scaledCentres_.col(k).template segment<kBlock>(i).array() - scaledState(k))
-                   .square();
+        acc +=
+            (scaledCentres_.col(k).template segment<kBlock>(i).array() - scaledState(k)).square();
       acc *= Scalar(-0.5);
       out.template segment<kBlock>(i) = acc.matrix();
       const Scalar blockBest = acc.maxCoeff();

@@ -39,8 +39,8 @@ class ShapeMatrix {
     const Dimension<StateDim> dim = checkedDimension(entries.size(), "diagonal entries");
     for (Index k = 0; k < entries.size(); ++k) {
       if (!(std::isfinite(entries(k)) && entries(k) > Scalar(0)))
-        throwInvalidArgument("ShapeMatrix", "diagonal entry ", k,
-                             " must be finite and > 0, got ", entries(k));
+        throwInvalidArgument("ShapeMatrix", "diagonal entry ", k, " must be finite and > 0, got ",
+                             entries(k));
     }
     ShapeMatrix m(dim);
     m.diagonal_ = entries;

@@ -38,8 +38,8 @@ class ExternalPushForce : public SimTK::Force::Custom::Implementation {
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
   void realizeTopology(SimTK::State& s) const override {
-    index_ = forces_.allocateDiscreteVariable(s, SimTK::Stage::Dynamics,
-                                              new SimTK::Value<Push>(Push{}));
+    index_ =
+        forces_.allocateDiscreteVariable(s, SimTK::Stage::Dynamics, new SimTK::Value<Push>(Push{}));
   }
 
  private:

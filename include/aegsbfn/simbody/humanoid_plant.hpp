@@ -97,8 +97,7 @@ namespace detail {
 
   const auto topDown = detail::jointsTopDown(model, root.name);
   if (topDown.size() != model.joints.size())
-    throwInvalidArgument(where, "model '", model.name, "': ",
-                         model.joints.size() - topDown.size(),
+    throwInvalidArgument(where, "model '", model.name, "': ", model.joints.size() - topDown.size(),
                          " joint(s) are not connected to the root link '", root.name, "'");
   std::vector<std::pair<std::size_t, BlueprintServo>> servos;
   for (const Joint* j : topDown) {
@@ -107,7 +106,8 @@ namespace detail {
       placed.push_back({j->child, {pBody, pPose * j->origin.transform()}});
       continue;
     }
-    if (!(j->axis.norm() > 1e-9)) throwInvalidArgument(where, "joint '", j->name, "' has a zero axis");
+    if (!(j->axis.norm() > 1e-9))
+      throwInvalidArgument(where, "joint '", j->name, "' has a zero axis");
     Eigen::Isometry3d axisFrame = Eigen::Isometry3d::Identity();
     axisFrame.linear() = detail::rotationZTo(j->axis);
     BlueprintBody b;
@@ -130,8 +130,8 @@ namespace detail {
   for (const auto& l : model.links) {
     const auto [body, pose] = placement(l.name);
     if (l.inertial)
-      mass[static_cast<std::size_t>(body)].add(l.inertial->mass, pose * l.inertial->origin.transform(),
-                                               l.inertial->inertia);
+      mass[static_cast<std::size_t>(body)].add(
+          l.inertial->mass, pose * l.inertial->origin.transform(), l.inertial->inertia);
     for (const auto& c : l.collisions)
       if (c.type == CollisionShape::Type::Sphere)
         bp.spheres.push_back({body, pose * c.origin.xyz, c.radius, 1.0});
@@ -188,14 +188,14 @@ class HumanoidPlant : public PlantCore {
       Index k = -1;
       for (Index i = 0; i < numJoints(); ++i)
         if (jointNames()[static_cast<std::size_t>(i)] == p.joint) k = i;
-      if (k < 0) throwInvalidArgument("HumanoidPlant", "posture names unknown joint '", p.joint, "'");
+      if (k < 0)
+        throwInvalidArgument("HumanoidPlant", "posture names unknown joint '", p.joint, "'");
       q[k] = p.angle;
     }
     for (Index i = 0; i < numJoints(); ++i) setAngle(i, q[i]);
     setFreeBase(Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity());
-    const double z = hopt_.initialBaseHeight
-                         ? *hopt_.initialBaseHeight
-                         : -lowestSpherePoint() - hopt_.initialPenetration;
+    const double z = hopt_.initialBaseHeight ? *hopt_.initialBaseHeight
+                                             : -lowestSpherePoint() - hopt_.initialPenetration;
     setFreeBase(Eigen::Vector3d(0.0, 0.0, z), Eigen::Matrix3d::Identity());
     if (!hopt_.imuFrame.empty()) (void)frame(hopt_.imuFrame);
     if (!hopt_.pressureSensors.empty()) setPressureSensors(hopt_.pressureSensors);

@@ -99,8 +99,8 @@ class JointServoForce : public SimTK::Force::Custom::Implementation {
       const double r = std::clamp((s.getTime() - c[4 * n]) / ramp_, 0.0, 1.0);
       target = c[3 * n + i] + r * (c[i] - c[3 * n + i]);
     }
-    const double uDes = std::clamp(j.kp / j.kd * (target - q) + c[n + i], -j.maxVelocity,
-                                   j.maxVelocity);
+    const double uDes =
+        std::clamp(j.kp / j.kd * (target - q) + c[n + i], -j.maxVelocity, j.maxVelocity);
     return std::clamp(j.kd * (uDes - u) + c[2 * n + i], -j.effort, j.effort);
   }
 

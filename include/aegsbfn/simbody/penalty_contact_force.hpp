@@ -59,8 +59,7 @@ class PenaltyContactForce : public SimTK::Force::Custom::Implementation {
       const SimTK::MobilizedBody& mb = matter_.getMobilizedBody(sp.body);
       const SimTK::Vec3 pc = mb.findStationLocationInGround(s, sp.station);
       const double dFloor = sp.radius - pc[2];
-      if (dFloor > 0.0)
-        contactAt(s, mb, static_cast<int>(i), Surface::Floor, pc, 0.0, dFloor, f);
+      if (dFloor > 0.0) contactAt(s, mb, static_cast<int>(i), Surface::Floor, pc, 0.0, dFloor, f);
       if (seat_.present) {
         const double dSeat = seat_.height + sp.radius - pc[2];
         if (dSeat > 0.0 && dSeat <= p_.seatCaptureDepth && pc[0] >= seat_.xMin &&
@@ -101,7 +100,8 @@ class PenaltyContactForce : public SimTK::Force::Custom::Implementation {
     const SimTK::Vec3 station = mb.findStationAtGroundPoint(s, cp);
     const SimTK::Vec3 v = mb.findStationVelocityInGround(s, station);
     const double m = spheres_[static_cast<std::size_t>(i)].multiplicity;
-    const double fn = m * p_.stiffness * depth * std::sqrt(depth) * (1.0 - 1.5 * p_.dissipation * v[2]);
+    const double fn =
+        m * p_.stiffness * depth * std::sqrt(depth) * (1.0 - 1.5 * p_.dissipation * v[2]);
     if (!(fn > 0.0)) return;
     SimTK::Vec3 force(0.0, 0.0, fn);
     const double vt = std::hypot(v[0], v[1]);

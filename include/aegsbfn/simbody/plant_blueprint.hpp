@@ -98,8 +98,8 @@ struct MassAccumulator {
   void writeTo(BlueprintBody& b) const {
     b.mass = mass;
     b.com = mass > 0.0 ? Eigen::Vector3d(firstMoment / mass) : Eigen::Vector3d::Zero();
-    b.inertia = inertiaAboutOrigin -
-                mass * (b.com.squaredNorm() * Eigen::Matrix3d::Identity() - b.com * b.com.transpose());
+    b.inertia = inertiaAboutOrigin - mass * (b.com.squaredNorm() * Eigen::Matrix3d::Identity() -
+                                             b.com * b.com.transpose());
   }
 };
 

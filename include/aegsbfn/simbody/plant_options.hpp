@@ -27,9 +27,12 @@ enum class PlantIntegrator {
 
 [[nodiscard]] constexpr std::string_view toString(PlantIntegrator m) noexcept {
   switch (m) {
-    case PlantIntegrator::SemiExplicitEuler2: return "SemiExplicitEuler2";
-    case PlantIntegrator::RungeKuttaMerson: return "RungeKuttaMerson";
-    case PlantIntegrator::RungeKutta3: return "RungeKutta3";
+    case PlantIntegrator::SemiExplicitEuler2:
+      return "SemiExplicitEuler2";
+    case PlantIntegrator::RungeKuttaMerson:
+      return "RungeKuttaMerson";
+    case PlantIntegrator::RungeKutta3:
+      return "RungeKutta3";
   }
   return "unknown";
 }
@@ -39,10 +42,10 @@ enum class PlantIntegrator {
 /// sphere stands for) and Stribeck friction f_t = mu f_n step5(|v_t| / v_tr),
 /// opposing the tangential velocity of the contact point.
 struct ContactParameters {
-  double stiffness = 1e6;           ///< k, N / m^1.5
-  double dissipation = 1.0;         ///< c, s / m
-  double friction = 0.8;            ///< mu, dimensionless
-  double transitionVelocity = 0.03; ///< v_tr, m / s
+  double stiffness = 1e6;            ///< k, N / m^1.5
+  double dissipation = 1.0;          ///< c, s / m
+  double friction = 0.8;             ///< mu, dimensionless
+  double transitionVelocity = 0.03;  ///< v_tr, m / s
   /// Penetration beyond which a sphere under the seat is taken to have come
   /// from the side (no force), m.
   double seatCaptureDepth = 0.03;
@@ -112,9 +115,9 @@ struct NamedServoGains {
 struct PlantOptions {
   double controlStep = 0.01;  ///< s between read/write instants
   PlantIntegrator integrator = PlantIntegrator::SemiExplicitEuler2;
-  double accuracy = 1e-2;      ///< integrator relative accuracy, in (0, 1)
-  double gravity = 9.80665;    ///< m / s^2, along -z
-  double settleTime = 1.0;     ///< s of constant targets before the saved reset state
+  double accuracy = 1e-2;    ///< integrator relative accuracy, in (0, 1)
+  double gravity = 9.80665;  ///< m / s^2, along -z
+  double settleTime = 1.0;   ///< s of constant targets before the saved reset state
   ContactParameters contact;
   ChairSeat chair;
   ServoGains defaultGains;

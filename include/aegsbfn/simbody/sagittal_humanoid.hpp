@@ -75,8 +75,7 @@ namespace detail {
     for (const auto& a : posture)
       if (a.joint == j->name) q = a.angle;
     Eigen::Isometry3d x = parent * j->origin.transform();
-    if (j->type == Joint::Type::Revolute)
-      x.rotate(Eigen::AngleAxisd(q, j->axis.normalized()));
+    if (j->type == Joint::Type::Revolute) x.rotate(Eigen::AngleAxisd(q, j->axis.normalized()));
     poses.push_back({j->child, x});
   }
   return poses;
@@ -121,7 +120,8 @@ namespace detail {
       if (std::abs(a.y()) < 0.999)
         throwInvalidArgument(where, "joint '", j->name,
                              "' must rotate about the world y axis in the reference posture, "
-                             "its axis is (", a.x(), ", ", a.y(), ", ", a.z(), ")");
+                             "its axis is (",
+                             a.x(), ", ", a.y(), ", ", a.z(), ")");
       if (axis.y() * a.y() < 0.0)
         throwInvalidArgument(where, "joints '", pair[0]->name, "' and '", pair[1]->name,
                              "' have opposite axes");
@@ -166,15 +166,16 @@ namespace detail {
     const Eigen::Isometry3d pose =
         Eigen::Translation3d(-origin[static_cast<std::size_t>(seg)]) * poseOf(l.name);
     if (l.inertial)
-      mass[static_cast<std::size_t>(seg)].add(l.inertial->mass, pose * l.inertial->origin.transform(),
-                                              l.inertial->inertia);
+      mass[static_cast<std::size_t>(seg)].add(
+          l.inertial->mass, pose * l.inertial->origin.transform(), l.inertial->inertia);
     for (const auto& c : l.collisions) {
       if (c.type != CollisionShape::Type::Sphere) continue;
       Eigen::Vector3d st = pose * c.origin.xyz;
       st.y() = 0.0;
       bool merged = false;
       for (auto& s : bp.spheres)
-        if (s.body == seg && (s.station - st).norm() < 1e-9 && std::abs(s.radius - c.radius) < 1e-12) {
+        if (s.body == seg && (s.station - st).norm() < 1e-9 &&
+            std::abs(s.radius - c.radius) < 1e-12) {
           s.multiplicity += 1.0;
           merged = true;
         }

@@ -21,7 +21,8 @@
 #include "aegsbfn/core/config.hpp"
 
 #ifdef NDEBUG
-#error "aegsbfn/simbody: NDEBUG is defined, but Debian's Simbody 3.7 was built without it and its State layout depends on it. Link aegsbfn::simbody (which adds -UNDEBUG) or compile this file with -UNDEBUG."
+#error \
+    "aegsbfn/simbody: NDEBUG is defined, but Debian's Simbody 3.7 was built without it and its State layout depends on it. Link aegsbfn::simbody (which adds -UNDEBUG) or compile this file with -UNDEBUG."
 #endif
 
 #include "SimTKcommon/internal/common.h"

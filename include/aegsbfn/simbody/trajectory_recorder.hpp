@@ -47,8 +47,8 @@ class TrajectoryRecorder {
     for (const bool f : flags_.floor) row.push_back(f ? 1.0 : 0.0);
     for (const bool f : flags_.seat) row.push_back(f ? 1.0 : 0.0);
     if (row.size() != header_.size())
-      throwInvalidArgument("TrajectoryRecorder::record", "expected a plant with ",
-                           header_.size(), " columns, got ", row.size());
+      throwInvalidArgument("TrajectoryRecorder::record", "expected a plant with ", header_.size(),
+                           " columns, got ", row.size());
     rows_.push_back(std::move(row));
   }
 
@@ -60,7 +60,8 @@ class TrajectoryRecorder {
   /// the path if the file cannot be written.
   void writeCsv(const std::string& path) const {
     std::ofstream out(path);
-    if (!out) throw std::runtime_error(concat("TrajectoryRecorder: cannot open '", path, "' for writing"));
+    if (!out)
+      throw std::runtime_error(concat("TrajectoryRecorder: cannot open '", path, "' for writing"));
     out.precision(17);
     for (std::size_t i = 0; i < header_.size(); ++i) out << (i ? "," : "") << header_[i];
     out << '\n';
