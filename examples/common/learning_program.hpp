@@ -69,9 +69,12 @@
 // Thread safety: runs on the main thread.
 #pragma once
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -398,7 +401,11 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
   if constexpr (requires { setup.modelFiles(); }) modelFiles = setup.modelFiles();
   const RunIdentity identity = [&] {
     try {
-      return makeRunIdentity(Setup::program, taskName, table, modelFiles);
+      RunIdentity id = makeRunIdentity(Setup::program, taskName, table, modelFiles);
+      // A flag rather than a config key, but it shapes evaluations.csv and
+      // the best checkpoint: a resume must keep it.
+      id.entries.emplace_back("eval_every", std::to_string(ckpt.evalEvery));
+      return id;
     } catch (const std::runtime_error& e) {
       throw UsageError(e.what());
     }
@@ -431,6 +438,18 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
     }
     if (::access(out.c_str(), W_OK) != 0)
       throw UsageError("--out " + out.string() + ": the folder is not writable");
+    // access() says yes to root where no file can be made (/proc, a
+    // read-only mount): create and remove a probe file.
+    {
+      const std::filesystem::path probe =
+          out / (".aegsbfn-write-probe-" + std::to_string(::getpid()));
+      std::FILE* f = std::fopen(probe.c_str(), "wb");
+      if (f == nullptr)
+        throw UsageError("--out " + out.string() +
+                         ": cannot create files in the folder: " + std::strerror(errno));
+      std::fclose(f);
+      std::filesystem::remove(probe, ec);
+    }
     if (ckpt.resume) {
       for (const char* f : {"monitor.csv", "config.yaml", kRunIdentityFile})
         if (!std::filesystem::exists(out / f, ec))

@@ -282,6 +282,10 @@ TEST_CASE(
   CHECK_THAT(r.err, Catch::Contains("run.seed: this invocation has 7") &&
                         Catch::Contains("task.max_steps: this invocation has 150") &&
                         Catch::Contains("run.eval: this invocation has 3"));
+  // --eval-every shapes evaluations.csv and the best checkpoint
+  r = runProgram(exe, "--resume " + ckptA + " --out " + a.string() + " --eval-every 2");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Contains("eval_every: this invocation has 2"));
   // fewer trials than the checkpoint; other trials without --extend-trials
   r = runProgram(exe, "--resume " + ckptA + " --out " + a.string() + " --trials 2");
   CHECK(r.status == 2);
@@ -447,6 +451,10 @@ TEST_CASE(
   CHECK(r.status == 2);
   CHECK_THAT(r.err,
              Catch::Contains("--out /proc/aegsbfn-no-such-dir/run: cannot create the folder"));
+  // A folder that exists but cannot hold files (root may "write" /proc).
+  r = runProgram(exe, "--trials 1 --out /proc");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Contains("--out /proc: "));
   { std::ofstream(cfg) << "task:\n  max_steps: 2000000\n"; }
   r = runProgram(exe, "--config " + cfg.string() + " --out " + out.string());
   CHECK(r.status == 2);
