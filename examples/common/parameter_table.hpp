@@ -102,19 +102,17 @@ class ParameterTable {
   /// Reads a YAML file; throws std::runtime_error "<file>:<line>: <key>: <problem>"
   /// listing every problem. Nothing is assigned unless the whole file is valid.
   void load(const std::string& path) {
-    std::vector<YAML::Node> documents;
+    // One document only (YAML::LoadFile). YAML::LoadAllFromFile, which would
+    // also see a second document, runs away on some damaged files (a
+    // fuzz_config finding: unbounded memory), so it is not used.
+    YAML::Node root;
     try {
-      documents = YAML::LoadAllFromFile(path);
+      root = YAML::LoadFile(path);
     } catch (const YAML::BadFile&) {
       throw std::runtime_error(path + ": cannot open the config file");
     } catch (const YAML::ParserException& e) {
       throw std::runtime_error(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
     }
-    if (documents.size() > 1)
-      throw std::runtime_error(path + ":" + std::to_string(secondDocumentLine(path, documents[1])) +
-                               ": a second YAML document; a config file holds one");
-    if (documents.empty()) return;  // an empty file sets nothing
-    const YAML::Node root = documents[0];
     std::vector<std::pair<const Entry*, YAML::Node>> assignments;
     std::string problems;
     auto problem = [&](const YAML::Node& node, const std::string& key, const std::string& what) {

@@ -307,10 +307,6 @@ TEST_CASE(
         f.string() + ":3: agent.gamma: duplicate key (first at line 2)");
   CHECK(problem("agent:\n  gamma: 0.5\nrun:\n  seed: 2\nagent:\n  beta: 0.2\n") ==
         f.string() + ":5: agent: repeated section (first at line 1)");
-  CHECK(problem("agent:\n  gamma: 0.5\n---\nagent:\n  gamma: 0.6\n") ==
-        f.string() + ":4: a second YAML document; a config file holds one");
-  CHECK_THAT(problem("agent:\n  gamma: 0.5\n---\n"),
-             Catch::StartsWith(f.string() + ":3: a second YAML document"));
   CHECK(gamma == 0.9);  // nothing assigned from any of them
   CHECK(beta == 0.1);
   CHECK(problem("task:\n  max_steps: 4294967496\n") ==
