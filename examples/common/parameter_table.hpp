@@ -102,9 +102,9 @@ class ParameterTable {
   /// Reads a YAML file; throws std::runtime_error "<file>:<line>: <key>: <problem>"
   /// listing every problem. Nothing is assigned unless the whole file is valid.
   void load(const std::string& path) {
-    // One document only (YAML::LoadFile). YAML::LoadAllFromFile, which would
-    // also see a second document, runs away on some damaged files (a
-    // fuzz_config finding: unbounded memory), so it is not used.
+    // One document: YAML::LoadFile reads the first, secondDocumentLine finds
+    // a second in the text. (YAML::LoadAllFromFile runs away on some damaged
+    // files, tests/fuzz/regression/config/loadall-runs-away.yaml.)
     YAML::Node root;
     try {
       root = YAML::LoadFile(path);
@@ -112,6 +112,12 @@ class ParameterTable {
       throw std::runtime_error(path + ": cannot open the config file");
     } catch (const YAML::ParserException& e) {
       throw std::runtime_error(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    }
+    {
+      std::ifstream text(path, std::ios::binary);
+      if (const int line = secondDocumentLine(text); line > 0)
+        throw std::runtime_error(path + ":" + std::to_string(line) +
+                                 ": a second YAML document; a config file holds one");
     }
     std::vector<std::pair<const Entry*, YAML::Node>> assignments;
     std::string problems;
@@ -218,23 +224,49 @@ class ParameterTable {
     assignments.emplace_back(entry, value);
   }
 
-  /// Line (1-based) where the second document of a file starts.
-  static int secondDocumentLine(const std::string& path, const YAML::Node& second) {
-    if (second.Mark().line >= 0 && second.IsDefined() && !second.IsNull())
-      return second.Mark().line + 1;
-    std::ifstream in(path);  // an empty second document: its "---" marker
+  /// Line (1-based) at which a second YAML document of the file starts, or 0
+  /// for a file of one document. Found in the text, because YAML::LoadFile
+  /// reads the first document only (and YAML::LoadAllFromFile runs away on
+  /// some damaged files). A marker is "---" or "..." at column 0 followed by
+  /// a blank or the line's end; YAML forbids both inside any scalar, so a
+  /// column-0 marker is always one. A "---" before any content opens the first
+  /// document. The line named is the second document's first content line,
+  /// or its marker when the document is empty or its content begins on the
+  /// marker's line.
+  static int secondDocumentLine(std::istream& in) {
+    auto isMarker = [](const std::string& t, const char* m) {
+      return t.compare(0, 3, m) == 0 &&
+             (t.size() == 3 || t[3] == ' ' || t[3] == '\t' || t[3] == '\r');
+    };
+    auto isContent = [](const std::string& t) {
+      const auto first = t.find_first_not_of(" \t\r");
+      return first != std::string::npos && t[first] != '#' && t[first] != '%';
+    };
     std::string text;
-    int line = 0, markers = 0, content = 0, found = 1;
+    int line = 0, marker = 0;  // marker: the line of the second document's "---"
+    bool begun = false;        // the first document has begun (content or "---")
+    bool ended = false;        // ... and has ended ("---" or "..." after it began)
     while (std::getline(in, text)) {
       ++line;
-      if (text.rfind("---", 0) == 0) {
-        if (++markers >= 2 || content > 0) return line;
-        found = line;
-      } else if (!text.empty() && text[0] != '#' && text[0] != ' ') {
-        ++content;
+      const bool start = isMarker(text, "---");
+      const bool stop = isMarker(text, "...");
+      const bool contentOnMarker = (start || stop) && isContent(text.substr(3));
+      if (ended) {  // whatever follows belongs to another document
+        if (start && marker == 0) marker = line;
+        if (start ? contentOnMarker : !stop && isContent(text)) return start ? marker : line;
+        continue;
+      }
+      if (start && begun) {
+        ended = true;
+        marker = line;
+        if (contentOnMarker) return line;
+      } else if (stop) {
+        ended = begun;
+      } else if (start || isContent(text)) {
+        begun = true;
       }
     }
-    return found;
+    return marker;
   }
 
   template <class Int>

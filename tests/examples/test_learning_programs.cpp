@@ -307,6 +307,15 @@ TEST_CASE(
         f.string() + ":3: agent.gamma: duplicate key (first at line 2)");
   CHECK(problem("agent:\n  gamma: 0.5\nrun:\n  seed: 2\nagent:\n  beta: 0.2\n") ==
         f.string() + ":5: agent: repeated section (first at line 1)");
+  CHECK(problem("agent:\n  gamma: 0.5\n---\nagent:\n  gamma: 0.6\n") ==
+        f.string() + ":4: a second YAML document; a config file holds one");
+  CHECK_THAT(problem("agent:\n  gamma: 0.5\n---\n"),
+             Catch::StartsWith(f.string() + ":3: a second YAML document"));
+  CHECK_THAT(problem("agent:\n  gamma: 0.5\n...\nagent:\n  gamma: 0.6\n"),
+             Catch::StartsWith(f.string() + ":4: a second YAML document"));
+  CHECK_THAT(problem("agent:\n  gamma: 0.5\n--- {agent: {gamma: 0.6}}\n"),
+             Catch::StartsWith(f.string() + ":3: a second YAML document"));
+  CHECK_THAT(problem("---\n---\n"), Catch::StartsWith(f.string() + ":2: a second YAML document"));
   CHECK(gamma == 0.9);  // nothing assigned from any of them
   CHECK(beta == 0.1);
   CHECK(problem("task:\n  max_steps: 4294967496\n") ==
@@ -319,6 +328,15 @@ TEST_CASE(
         f.string() + ":2: agent.gamma: expected a finite number within the range of a double " +
             "(magnitude 2.2e-308 to 1.8e308, or 0), got '1e999'");
   CHECK(steps == 200);
+  // one document with its optional markers, and markers only inside a value
+  CHECK(problem("%YAML 1.2\n---\nagent:\n  gamma: 0.5\n...\n# end\n") == "no error");
+  CHECK(gamma == 0.5);
+  CHECK_THAT(problem("agent:\n  beta: 0.25 # --- not a marker\n  gamma: 0.6\n---- x\n"),
+             !Catch::Contains("second YAML document"));
+  CHECK(problem("agent:\n  gamma: \"a\n  --- b\"\n") ==
+        f.string() + ":2: agent.gamma: expected a finite number, got 'a --- b'");
+  gamma = 0.9;
+  beta = 0.1;
   // the flag path: the same parser and the same words after the flag's name
   CHECK_THROWS_WITH(t.setFromText("run.trials", "-1", "--trials"),
                     "--trials (run.trials): expected a whole number from 0 to " +
