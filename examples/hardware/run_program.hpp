@@ -40,99 +40,29 @@
 #include "common/learning_program.hpp"
 #include "common/number_parse.hpp"
 #include "common/parameter_table.hpp"
+#include "standup/standup_setup.hpp"
 #include "standup/standup_task.hpp"
 
 namespace aegsbfn::examples {
 
-/// The configuration of a stand-up run as aegsbfn-standup declares it (the
-/// same keys and defaults; a key the run does not use is read and ignored),
-/// usable as the Setup of makeAgent().
-struct StandUpRunConfig {
-  static constexpr int StateDim = 8;
-  static constexpr int ActionDim = 3;
-  using Noise = ValueScaledLowPassNoise;
-
-  StandUpParams task = standUpExperimentParams();
-  Noise::Params noise{
-      .sigma = 0.3, .tau = 0.1, .dt = 0.01, .v0 = -6.0, .v1 = -1.0, .minScale = 0.1};
-  SuccessSettling::Params settle{.window = 100, .floor = 1.0};
-  std::int64_t settleGreedyEvery = 0;
-  StandUpPerturbation perturbation;
-  std::int64_t trajectoryEvery = 500;
-  AgentConfig agent = [] {
-    AgentConfig c;
-    c.uMax = {std::numbers::pi / 36.0};
-    c.actorShape = {1.0, 0.57, 1.0, 0.57, 1.0, 0.57, 1.0, 0.57};
-    c.criticShape = c.actorShape;
-    c.gridLower = {-2.0, -3.0, 0.0, -3.0, -1.0, -3.0, -0.8, -3.0};
-    c.gridUpper = {0.0, 3.0, 2.0, 3.0, 0.2, 3.0, 1.4, 3.0};
-    c.gridCounts = {3, 3, 3, 3, 3, 3, 3, 3};
-    return c;
-  }();
-  RunConfig run = [] {
-    RunConfig r;
-    r.trials = 3000;
-    r.evalEpisodes = 1;
-    return r;
-  }();
-
+/// The configuration of a stand-up run: aegsbfn-standup's keys and defaults
+/// (StandUpSetup) with the run.* and agent.* keys, so that a run folder's
+/// config.yaml builds the same agent type; usable as the Setup of makeAgent().
+struct StandUpRunConfig : StandUpSetup {
   void declare(ParameterTable& t) {
     run.declare(t);
     agent.declare(t);
-    t.add("task.dt", &task.dt, "control period, s");
-    t.add("task.trial_seconds", &task.trialSeconds, "trial length, s");
-    t.add("task.u_max", &task.uMax, "largest servo-target change per step, rad");
-    t.add("task.start_angles", &task.startAngles, "seated start: hip, knee, ankle pitch, rad");
-    t.add("task.start_hip_x", &task.startHipX, "start x of the hip centre, m");
-    t.add("task.start_trunk_pitch", &task.startTrunkPitch, "start trunk pitch, rad");
-    t.add("task.start_target_offset", &task.startTargetOffset,
-          "start servo targets minus start_angles, rad");
-    t.add("task.seat_height", &task.seatHeight, "seat-top height, m");
-    t.add("task.l_stand", &task.lStand, "chest height standing, m");
-    t.add("task.l_down", &task.lDown, "chest height fallen, m");
-    t.add("task.height_weight", &task.heightWeight, "reward weight");
-    t.add("task.fall_reward", &task.fallReward, "reward of the fall step");
-    t.add("task.step_bonus", &task.stepBonus, "reward constant per step");
-    t.add("task.max_forward_pitch", &task.maxForwardPitch, "fall pitch forward, rad");
-    t.add("task.max_backward_pitch", &task.maxBackwardPitch, "fall pitch backward, rad");
-    t.add("task.success_tolerance", &task.successTolerance, "success tolerance, m");
-    t.add("task.balance_seconds", &task.balanceSeconds, "success balance time, s");
-    t.add("task.servo_kp", &task.servoKp, "servo stiffness, N m/rad");
-    t.add("task.servo_kd", &task.servoKd, "servo damping, N m s/rad");
-    t.addOptionalList("task.target_lower", &task.targetLower, "lowest servo targets, rad");
-    t.addOptionalList("task.target_upper", &task.targetUpper, "highest servo targets, rad");
-    t.add("task.perturb_joint_angle", &perturbation.jointAngle, "(unused here)");
-    t.add("task.perturb_seat_height", &perturbation.seatHeight, "(unused here)");
-    t.add("task.perturb_trunk_pitch", &perturbation.trunkPitch, "(unused here)");
-    t.add("task.perturb_push", &perturbation.pushForce, "(unused here)");
-    t.add("task.perturb_push_start", &perturbation.pushStart, "(unused here)");
-    t.add("task.perturb_push_seconds", &perturbation.pushSeconds, "(unused here)");
-    t.add("task.trajectory_every", &trajectoryEvery, "(unused here)");
-    t.add("noise.sigma", &noise.sigma, "low-pass noise sd (checked against the checkpoint)");
-    t.add("noise.tau", &noise.tau, "low-pass noise time constant, s");
-    t.add("noise.v0", &noise.v0, "value scaling v0");
-    t.add("noise.v1", &noise.v1, "value scaling v1");
-    t.add("noise.min_scale", &noise.minScale, "value scaling floor");
-    t.add("noise.settle_floor", &settle.floor, "(unused here)");
-    t.add("noise.settle_window", &settle.window, "(unused here)");
-    t.add("noise.settle_greedy_every", &settleGreedyEvery, "(unused here)");
+    StandUpSetup::declare(t);
   }
 
-  [[nodiscard]] Noise makeNoise(double dt) const {
-    Noise::Params p = noise;
-    p.dt = dt;
-    return Noise(p);
-  }
-
-  /// Throws UsageError when the task and agent disagree (as aegsbfn-standup does).
+  /// Throws UsageError when a parameter is bad or the task and agent
+  /// disagree (as aegsbfn-standup refuses them).
   void validate() const {
-    task.validate();
-    if (task.dt != agent.dt)
-      throw UsageError("task.dt = " + std::to_string(task.dt) +
-                       " differs from agent.dt = " + std::to_string(agent.dt));
-    if (agent.uMax.size() != 1 || agent.uMax[0] != task.uMax)
-      throw UsageError("agent.u_max must be one value equal to task.u_max = " +
-                       std::to_string(task.uMax));
+    try {
+      StandUpSetup::validate();
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
   }
 };
 

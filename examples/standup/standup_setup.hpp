@@ -1,0 +1,177 @@
+// examples/standup/standup_setup.hpp - the defaults and config keys of
+// aegsbfn-standup (the paper's first experiment, Kanoh & Itoh 2007, §4.1),
+// as a learning-program Setup (common/learning_program.hpp). aegsbfn-standup
+// adds its program hooks to it (standup.cpp); aegsbfn-run reads a stand-up
+// run folder's config.yaml with it (hardware/run_program.hpp), so both build
+// the same task and agent from the same keys.
+//
+// Defaults: the paper's learner parameters (docs/standup.md): gamma 0.9,
+// alpha 0.1, beta 0.02, lambda 0.6, dt 0.01 s, u_max = pi/36, M = diag(1,
+// 0.57, 1, 0.57, 1, 0.57, 1, 0.57) for actor and critic, delta_max 0.5,
+// a_min 0.4, T_add 1 s, eta 0.9, xi_max 5, T_erase 3 s. What the chapter
+// does not give is ours, chosen so that this model can stand up (each
+// choice measured, docs/reproducing.md "Presets and variants"): a
+// leaned seated start pressed onto the seat (the knee target
+// 0.05 rad more flexed than the posture), servo kp 100 N m/rad, targets
+// kept from passing the upright stance (hip <= 0, ankle <= -0.04 rad), and
+// low-pass Gaussian noise (Morimoto & Doya; sigma 0.3 pre-squash, tau
+// 0.1 s) scaled down where the critic's value is high
+// (value_scaled_low_pass_noise.hpp).
+// presets/paper-model.yaml runs the plain model (the plant's servo gains,
+// feet drawn back, sigma 1.0 unscaled noise).
+// Task parameters and their readings: docs/standup.md.
+//
+// Thread safety: plain data.
+#pragma once
+
+#include <cstdint>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "aegsbfn/learning/success_settling.hpp"
+#include "aegsbfn/learning/value_scaled_low_pass_noise.hpp"
+#include "common/learning_program.hpp"
+#include "common/parameter_table.hpp"
+#include "standup/standup_task.hpp"
+
+namespace aegsbfn::examples {
+
+struct StandUpSetup {
+  using TaskType = StandUpTask;
+  using Noise = ValueScaledLowPassNoise;
+  static constexpr int StateDim = 8;
+  static constexpr int ActionDim = 3;
+  static constexpr const char* program = "aegsbfn-standup";
+  static constexpr const char* summary =
+      "HOAP-1 (sagittal Simbody model) learns to stand up from a chair: actor-critic with "
+      "AE-GSBFN networks, the paper's first experiment (success: standing on the feet alone, "
+      "chest within 2 cm of l_stand, for the last 2 s of the 10 s trial).";
+
+  // The experiment's model and start (ours: the chapter does not give them;
+  // standUpExperimentParams()); presets/paper-model.yaml restores the plain model.
+  StandUpTask::Params task = standUpExperimentParams();
+  Noise::Params noise{
+      .sigma = 0.3, .tau = 0.1, .dt = 0.01, .v0 = -6.0, .v1 = -1.0, .minScale = 0.1};
+  /// Exploration that settles with the recent success rate (success_settling.hpp;
+  /// not the paper's); floor 1: off.
+  SuccessSettling::Params settle{.window = 100, .floor = 1.0};
+  /// 0: the settling counts the learning trials' successes; N: it counts a
+  /// greedy episode's after every N trials (logged in settle-greedy.csv).
+  std::int64_t settleGreedyEvery = 0;
+  /// Perturbed evaluation starts (--eval-perturbed; task.perturb_* keys).
+  StandUpPerturbation perturbation;
+  std::int64_t trajectoryEvery = 500;
+  AgentConfig agent = [] {
+    AgentConfig c;  // gamma, alpha, beta, lambda, dt and the growth defaults are the paper's
+    c.uMax = {std::numbers::pi / 36.0};
+    c.actorShape = {1.0, 0.57, 1.0, 0.57, 1.0, 0.57, 1.0, 0.57};
+    c.criticShape = c.actorShape;
+    c.gridLower = {-2.0, -3.0, 0.0, -3.0, -1.0, -3.0, -0.8, -3.0};
+    c.gridUpper = {0.0, 3.0, 2.0, 3.0, 0.2, 3.0, 1.4, 3.0};
+    c.gridCounts = {3, 3, 3, 3, 3, 3, 3, 3};
+    return c;
+  }();
+  RunConfig run = [] {
+    RunConfig r;
+    r.trials = 3000;
+    r.evalEpisodes = 1;
+    return r;
+  }();
+
+  /// The task.* and noise.* keys (run.* and agent.* are RunConfig's and AgentConfig's).
+  void declare(ParameterTable& t) {
+    t.add("task.dt", &task.dt, "control period, s (must equal agent.dt)");
+    t.add("task.trial_seconds", &task.trialSeconds, "trial length t_total, s");
+    t.add("task.u_max", &task.uMax,
+          "largest servo-target change per step, rad (clip; = agent.u_max)");
+    t.add("task.start_angles", &task.startAngles,
+          "seated start: hip pitch, knee, ankle pitch, rad (feet drawn back by default)");
+    t.add("task.start_hip_x", &task.startHipX, "start x of the hip centre in the chair frame, m");
+    t.add("task.start_trunk_pitch", &task.startTrunkPitch, "start trunk pitch, rad (forward > 0)");
+    t.add("task.start_target_offset", &task.startTargetOffset,
+          "start servo targets minus start_angles (hip, knee, ankle), rad; held while settling");
+    t.add("task.seat_height", &task.seatHeight, "seat-top height, m (0: chair.urdf's 0.108 m)");
+    t.add("task.l_stand", &task.lStand, "chest (chest_imu) height standing, m");
+    t.add("task.l_down", &task.lDown, "chest height fallen, m; below it the trial fails");
+    t.add("task.height_weight", &task.heightWeight,
+          "weight of the reward term -(l_stand - y) / (l_stand - l_down)");
+    t.add("task.fall_reward", &task.fallReward, "reward of the fall step");
+    t.add("task.step_bonus", &task.stepBonus,
+          "constant added to the reward of every step that does not fall (0: the reading as is)");
+    t.add("task.max_forward_pitch", &task.maxForwardPitch, "trunk pitch above it is a fall, rad");
+    t.add("task.max_backward_pitch", &task.maxBackwardPitch,
+          "trunk pitch below minus it is a fall, rad");
+    t.add("task.success_tolerance", &task.successTolerance, "success: |y - l_stand| at the end, m");
+    t.add("task.balance_seconds", &task.balanceSeconds,
+          "success: standing on the feet alone for the last this many s");
+    t.add("task.servo_kp", &task.servoKp,
+          "servo stiffness of the lumped hip, knee and ankle pitch pairs, N m/rad");
+    t.add("task.servo_kd", &task.servoKd,
+          "servo damping (velocity-loop gain) of the same pairs, N m s/rad");
+    t.addOptionalList("task.target_lower", &task.targetLower,
+                      "lowest servo targets (hip, knee, ankle), rad; empty: the joint limits");
+    t.addOptionalList("task.target_upper", &task.targetUpper,
+                      "highest servo targets (hip, knee, ankle), rad; empty: the joint limits");
+    t.add("task.perturb_joint_angle", &perturbation.jointAngle,
+          "perturbed evaluation starts: +- rad on each start angle (hip, knee, ankle)");
+    t.add("task.perturb_seat_height", &perturbation.seatHeight,
+          "perturbed evaluation starts: +- m on the seat height");
+    t.add("task.perturb_trunk_pitch", &perturbation.trunkPitch,
+          "perturbed evaluation starts: +- rad on the start trunk pitch");
+    t.add("task.perturb_push", &perturbation.pushForce,
+          "perturbed evaluation starts: +- N, horizontal push on the trunk");
+    t.add("task.perturb_push_start", &perturbation.pushStart,
+          "perturbed evaluation starts: the push begins this many s into the trial");
+    t.add("task.perturb_push_seconds", &perturbation.pushSeconds,
+          "perturbed evaluation starts: the push lasts this many s");
+    t.add("task.trajectory_every", &trajectoryEvery,
+          "write the trajectory CSV of every Nth trial (0: none; first success and last always)");
+    t.add("noise.sigma", &noise.sigma, "low-pass noise: stationary sd, pre-squash units");
+    t.add("noise.tau", &noise.tau, "low-pass noise: filter time constant, s");
+    t.add("noise.v0", &noise.v0,
+          "value scaling (on when v1 > v0; off by default): full noise where V(s) <= v0");
+    t.add("noise.v1", &noise.v1, "value scaling: noise times min_scale where V(s) >= v1");
+    t.add("noise.min_scale", &noise.minScale, "value scaling: the smallest factor, in [0, 1]");
+    t.add("noise.settle_floor", &settle.floor,
+          "success settling: noise factor when every trial of the window succeeded, in [0, 1] "
+          "(1: off; not in the paper)");
+    t.add("noise.settle_window", &settle.window,
+          "success settling: outcomes (trials, or greedy episodes) the success rate is taken over");
+    t.add("noise.settle_greedy_every", &settleGreedyEvery,
+          "success settling: 0 counts the learning trials' successes; N counts a greedy "
+          "episode's after every N trials");
+  }
+
+  /// Throws std::invalid_argument when the task and agent disagree or a
+  /// task.* parameter is bad.
+  void validate() const {
+    if (task.dt != agent.dt)
+      throw std::invalid_argument("task.dt = " + std::to_string(task.dt) +
+                                  " differs from agent.dt = " + std::to_string(agent.dt));
+    if (agent.uMax.size() != 1 || agent.uMax[0] != task.uMax)
+      throw std::invalid_argument("agent.u_max must be one value equal to task.u_max = " +
+                                  std::to_string(task.uMax));
+    if (trajectoryEvery < 0)
+      throw std::invalid_argument("task.trajectory_every must be >= 0, got " +
+                                  std::to_string(trajectoryEvery));
+    perturbation.validate();
+    task.validate();
+  }
+
+  /// The task of these parameters (after validate()).
+  [[nodiscard]] StandUpTask makeTask() const {
+    validate();
+    return StandUpTask(task);
+  }
+
+  /// The noise with control period dt; validates the settling parameters with it.
+  [[nodiscard]] Noise makeNoise(double dt) const {
+    Noise::Params p = noise;
+    p.dt = dt;
+    (void)SuccessSettling(settle);
+    return Noise(p);
+  }
+};
+
+}  // namespace aegsbfn::examples
