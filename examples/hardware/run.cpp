@@ -5,6 +5,7 @@
 //   aegsbfn-run --checkpoint RUN/checkpoints/checkpoint-best.aegc --target sim
 //   aegsbfn-run --checkpoint C --target loopback --imu none
 //   aegsbfn-run --checkpoint C --target dynamixel:/dev/ttyUSB0?baud=1000000 --imu none --realtime
+//   aegsbfn-run --checkpoint C --target dynamixel:/dev/pts/N --imu dynamixel:200 [--faults SPEC]
 //
 // The agent is built as aegsbfn-standup builds it, from the run folder's
 // config.yaml (--config, else the config.yaml next to the checkpoints
@@ -12,8 +13,12 @@
 // stepped once per period after the write; the trunk state from its chest
 // IMU); `loopback` (LoopbackJoints placed at the seated start posture);
 // `dynamixel:PATH` (DynamixelBus over a serial port; the joint map from
-// --joint-map). Without an IMU (loopback, dynamixel) the program refuses
+// --joint-map; the trunk pitch and rate from an IMU sub-controller on the
+// same bus with --imu dynamixel:ID). Without an IMU the program refuses
 // unless --imu none, which feeds an upright, still trunk (pitch 0, rate 0).
+// --faults wraps the Dynamixel joints in FaultInjectingJoints and corrupts
+// the policy's commands before the guard (run_options.hpp); --reset-after
+// resumes from a latch.
 // --realtime releases the periods on steady_clock; otherwise a clock that
 // advances one period per period runs as fast as the target answers.
 // Output: the guard's counters and the loop's statistics on stdout, and a
@@ -34,8 +39,11 @@
 
 #include "aegsbfn/hardware.hpp"
 #include "aegsbfn/hardware/dynamixel_bus.hpp"
+#include "aegsbfn/hardware/fault_injecting_joints.hpp"
 #include "aegsbfn/hardware/serial_port.hpp"
 #include "aegsbfn/io/agent_checkpoint.hpp"
+#include "hardware/joint_map_yaml.hpp"
+#include "hardware/run_options.hpp"
 #include "hardware/run_program.hpp"
 
 namespace {
@@ -70,6 +78,8 @@ struct Options {
   std::string target = "sim";
   std::optional<std::string> imu;
   std::optional<std::string> jointMap;
+  std::optional<std::string> faults;
+  std::int64_t resetAfter = 0;
   std::int64_t periods = -1;
   std::int64_t busTimeoutUs = 5000;
   bool realtime = false;
@@ -78,52 +88,42 @@ struct Options {
   std::optional<double> margin, maxVelocity, maxAcceleration, reflexVelocity;
 };
 
-/// Reads the joint map YAML: joints: [{name, id, direction, offset}, ...].
-std::vector<aegsbfn::JointMapEntry> readJointMap(const std::string& path,
-                                                 const std::vector<std::string>& names) {
-  std::vector<aegsbfn::JointMapEntry> map;
-  if (path.empty()) {
-    for (std::size_t k = 0; k < names.size(); ++k) map.push_back({names[k], int(k) + 1, 1, 0.0});
-    return map;
-  }
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw ex::UsageError("--joint-map " + path + ": " + e.what());
-  }
-  if (!root["joints"] || !root["joints"].IsSequence())
-    throw ex::UsageError("--joint-map " + path +
-                         ": expected a list 'joints' of {name, id, "
-                         "direction, offset}");
-  for (const YAML::Node& j : root["joints"]) {
-    aegsbfn::JointMapEntry e;
-    try {
-      e.name = j["name"].as<std::string>();
-      e.id = j["id"].as<int>();
-      e.direction = j["direction"] ? j["direction"].as<int>() : 1;
-      e.offset = j["offset"] ? j["offset"].as<double>() : 0.0;
-    } catch (const YAML::Exception& err) {
-      throw ex::UsageError("--joint-map " + path +
-                           ": each joint needs a name and an id: " + err.what());
+/// The policy with the trunk read from an IMU sub-controller on the bus
+/// first: a failed IMU read is a period without a command (the guard
+/// repeats the last target, holds, and latches if it goes on), never a
+/// state with a made-up trunk.
+template <class Policy, class ReadImu>
+class BusImuPolicy {
+ public:
+  BusImuPolicy(Policy& policy, ReadImu readImu, std::pair<double, double>& trunk, double& chest)
+      : policy_(policy), readImu_(std::move(readImu)), trunk_(trunk), chest_(chest) {}
+  bool operator()(const aegsbfn::JointState& s, aegsbfn::JointCommand& c) {
+    aegsbfn::TrunkImuReading r;
+    if (!readImu_(r)) {
+      ++failures_;
+      chest_ = std::nan("");
+      return false;
     }
-    map.push_back(e);
+    trunk_ = {r.pitch, r.pitchRate};
+    chest_ = r.chestHeight;
+    return policy_(s, c);
   }
-  if (map.size() != names.size())
-    throw ex::UsageError("--joint-map " + path + ": expected " + std::to_string(names.size()) +
-                         " joints, got " + std::to_string(map.size()));
-  for (std::size_t k = 0; k < names.size(); ++k)
-    if (map[k].name != names[k])
-      throw ex::UsageError("--joint-map " + path + ": joint " + std::to_string(k) + " must be '" +
-                           names[k] + "' (the agent's state order), got '" + map[k].name + "'");
-  return map;
-}
+  [[nodiscard]] double lastPitch() const noexcept { return policy_.lastPitch(); }
+  [[nodiscard]] std::uint64_t failures() const noexcept { return failures_; }
+
+ private:
+  Policy& policy_;
+  ReadImu readImu_;
+  std::pair<double, double>& trunk_;
+  double& chest_;
+  std::uint64_t failures_ = 0;
+};
 
 /// Runs the guarded loop and writes the CSV; returns the exit status.
 template <class Hardware, class Clock, class Policy, class AfterWrite, class Chest>
 int drive(aegsbfn::SafetyGuard<Hardware>& guard, Clock& clock, Policy& policy,
           AfterWrite&& afterWrite, Chest&& chest, std::int64_t periods, double dt,
-          const std::string& csvPath, const std::string& targetName) {
+          const std::string& csvPath, const std::string& targetName, std::int64_t resetAfter) {
   const std::vector<std::string>& names = guard.jointNames();
   std::ofstream csv(csvPath, std::ios::trunc);
   if (!csv) throw std::runtime_error("cannot write " + csvPath);
@@ -138,14 +138,22 @@ int drive(aegsbfn::SafetyGuard<Hardware>& guard, Clock& clock, Policy& policy,
       guard, clock,
       {.period = std::chrono::nanoseconds(std::llround(dt * 1e9)), .maxOverrunLevel = 3});
   double chestNow = 0.0;
+  // The chest height after the policy: over a bus it comes with the IMU read.
   auto logged = [&](const aegsbfn::JointState& js, aegsbfn::JointCommand& c) {
+    const bool has = policy(js, c);
     chestNow = chest();
-    return policy(js, c);
+    return has;
   };
   const auto wall0 = std::chrono::steady_clock::now();
   loop.start();
+  std::int64_t latchedFor = 0, resets = 0;
   for (std::int64_t k = 0; k < periods; ++k) {
     loop.runPeriod(logged, afterWrite);
+    latchedFor = guard.mode() == aegsbfn::GuardMode::SafeHold ? latchedFor + 1 : 0;
+    if (resetAfter > 0 && latchedFor > 0 && latchedFor % resetAfter == 0) {  // until one succeeds
+      loop.requestReset();
+      ++resets;
+    }
     const aegsbfn::JointState& js = loop.state();
     csv << k << ',' << js.timestamp << ',' << toString(guard.mode());
     for (Index i = 0; i < guard.size(); ++i) csv << ',' << js.positions[i];
@@ -174,7 +182,8 @@ int drive(aegsbfn::SafetyGuard<Hardware>& guard, Clock& clock, Policy& policy,
   c.forEach([](std::string_view n, std::uint64_t v) { std::cout << ' ' << n << '=' << v; });
   std::cout << "\nloop: missed_periods=" << st.missedPeriods << " late_periods=" << st.latePeriods
             << " policy_exceptions=" << st.policyExceptions
-            << " max_lateness_us=" << double(st.maxLateness.count()) / 1e3 << "\n";
+            << " max_lateness_us=" << double(st.maxLateness.count()) / 1e3
+            << " reset_requests=" << resets << "\n";
   for (std::size_t k = 0; k < guard.faultLog().size(); ++k) {
     const aegsbfn::FaultRecord& f = guard.faultLog()[k];
     std::cout << "fault: " << toString(f.fault) << " joint " << f.joint << " period " << f.period
@@ -189,10 +198,11 @@ int driveWithClock(const Options& o, aegsbfn::SafetyGuard<Hardware>& guard, Poli
                    AfterWrite&& afterWrite, Chest&& chest, std::int64_t periods, double dt) {
   if (o.realtime) {
     aegsbfn::SteadyLoopClock clock;
-    return drive(guard, clock, policy, afterWrite, chest, periods, dt, o.out, o.target);
+    return drive(guard, clock, policy, afterWrite, chest, periods, dt, o.out, o.target,
+                 o.resetAfter);
   }
   aegsbfn::FakeLoopClock clock;
-  return drive(guard, clock, policy, afterWrite, chest, periods, dt, o.out, o.target);
+  return drive(guard, clock, policy, afterWrite, chest, periods, dt, o.out, o.target, o.resetAfter);
 }
 
 /// The guard's parameters: limits from the URDF joints, the rate limits of
@@ -231,6 +241,8 @@ int runAgent(const Options& o, const ex::StandUpRunConfig& cfg, Agent& agent) {
       o.periods >= 0 ? o.periods : std::llround(task.trialSeconds / task.dt);
   const std::vector<std::string> names{"hip_pitch", "knee", "ankle_pitch"};
 
+  if (o.faults && target.kind != ex::RunTarget::Kind::Dynamixel)
+    throw ex::UsageError("--faults: only with --target dynamixel:PATH");
   if (target.kind == ex::RunTarget::Kind::Sim) {
     if (o.imu && *o.imu != "plant")
       throw ex::UsageError(
@@ -263,12 +275,17 @@ int runAgent(const Options& o, const ex::StandUpRunConfig& cfg, Agent& agent) {
     return rc;
   }
 
-  if (!o.imu || *o.imu != "none")
+  const ex::ImuSpec imu = ex::parseImuSpec(o.imu.value_or("plant"));
+  const bool busImu = imu.kind == ex::ImuSpec::Kind::Dynamixel;
+  if (busImu && target.kind != ex::RunTarget::Kind::Dynamixel)
+    throw ex::UsageError("--imu " + *o.imu + ": an IMU on the bus needs --target dynamixel:PATH");
+  if (imu.kind == ex::ImuSpec::Kind::Plant)
     throw ex::UsageError(
         "--target " + o.target +
         " has no IMU, but the stand-up agent observes the trunk pitch and its rate; pass --imu "
         "none to feed an upright, still trunk (pitch 0, rate 0; not the state the agent was "
-        "trained on), or run --target sim");
+        "trained on), --imu dynamixel:ID for an IMU sub-controller on the bus, or run --target "
+        "sim");
   // The joint limits of the URDF, lumped as the plant lumps them; the target
   // range as the task narrows it.
   const aegsbfn::PlantBlueprint bp =
@@ -305,17 +322,70 @@ int runAgent(const Options& o, const ex::StandUpRunConfig& cfg, Agent& agent) {
   }
 
   aegsbfn::DynamixelBusParams bus;
-  bus.joints = readJointMap(o.jointMap.value_or(""), names);
+  bus.joints = ex::readJointMap(o.jointMap.value_or(""), names);
   bus.timeout = std::chrono::microseconds(o.busTimeoutUs);
   aegsbfn::DynamixelBus<> dxl(aegsbfn::SerialPort(target.device, target.baud), bus);
   if (auto s = dxl.configure(); !s) throw std::runtime_error("dynamixel: " + s.detail);
   aegsbfn::JointState first;
   if (auto s = dxl.read(first); !s) throw std::runtime_error("dynamixel: " + s.detail);
-  aegsbfn::SafetyGuard<aegsbfn::DynamixelBus<>> guard(
-      std::move(dxl),
-      guardParams(o, task, lower, upper, tl, tu, first.positions, ranged.startTargets()));
-  return driveWithClock(
-      o, guard, ranged, [] {}, nochest, periods, task.dt);
+  aegsbfn::TrunkImuReading trunk;
+  if (busImu)
+    if (auto s = aegsbfn::readTrunkImu(dxl, imu.id, trunk); !s)
+      throw std::runtime_error("dynamixel: IMU: " + s.detail);
+  const aegsbfn::SafetyGuardParams limits =
+      guardParams(o, task, lower, upper, tl, tu, first.positions, ranged.startTargets());
+  const ex::FaultSpec faults = o.faults ? ex::parseFaultSpec(*o.faults) : ex::FaultSpec{};
+
+  // The guard owns the joints; the IMU is read through them, once per
+  // period before the policy (after the joints' Sync Read, before the Sync
+  // Write).
+  auto run = [&](auto joints, auto&& busOf) -> int {
+    using Joints = decltype(joints);
+    aegsbfn::SafetyGuard<Joints> guard(std::move(joints), limits);
+    double chestNow = std::nan("");
+    std::pair<double, double> trunkNow{0.0, 0.0};
+    ex::StandUpGuardedPolicy<Agent> policy(agent, task, tl, tu, [&] { return trunkNow; });
+    auto readImu = [&](aegsbfn::TrunkImuReading& r) {
+      if (!busImu) {  // --imu none: pitch 0, rate 0, no chest height
+        r.chestHeight = std::nan("");
+        return true;
+      }
+      return bool(aegsbfn::readTrunkImu(busOf(guard.hardware()), imu.id, r));
+    };
+    BusImuPolicy<ex::StandUpGuardedPolicy<Agent>, decltype(readImu)> withImu(policy, readImu,
+                                                                             trunkNow, chestNow);
+    auto chest = [&] { return chestNow; };
+    ex::CommandFaults<decltype(withImu)> corrupted(withImu, faults.commandRate, faults.seed);
+    const int rc = driveWithClock(
+        o, guard, corrupted, [] {}, chest, periods, task.dt);
+    const aegsbfn::DynamixelBusCounters& bc = busOf(guard.hardware()).counters();
+    std::cout << "bus: requests=" << bc.requests << " retries=" << bc.retries
+              << " timeouts=" << bc.timeouts << " crc_errors=" << bc.crcErrors
+              << " imu_failures=" << withImu.failures() << "\n";
+    if (o.faults) {
+      std::cout << "injected: commands=" << corrupted.injected();
+      if constexpr (!std::is_same_v<Joints, aegsbfn::DynamixelBus<>>) {
+        const aegsbfn::InjectedCounts& n = guard.hardware().injected();
+        for (std::size_t k = 1; k < n.byKind.size(); ++k)
+          std::cout << ' ' << toString(static_cast<aegsbfn::InjectedFault>(k)) << '='
+                    << n.byKind[k];
+      }
+      std::cout << "\n";
+    }
+    return rc;
+  };
+  if (o.faults && (faults.readRate > 0.0 || faults.writeRate > 0.0)) {
+    aegsbfn::FaultScheduleParams schedule;
+    schedule.seed = faults.seed;
+    schedule.calls = static_cast<std::uint64_t>(periods) + 16;
+    schedule.readFaultRate = faults.readRate;
+    schedule.writeFaultRate = faults.writeRate;
+    using Faulty = aegsbfn::FaultInjectingJoints<aegsbfn::DynamixelBus<>>;
+    return run(Faulty(std::move(dxl), schedule),
+               [](Faulty& f) -> aegsbfn::DynamixelBus<>& { return f.inner(); });
+  }
+  return run(std::move(dxl),
+             [](aegsbfn::DynamixelBus<>& b) -> aegsbfn::DynamixelBus<>& { return b; });
 }
 
 }  // namespace
@@ -338,9 +408,15 @@ int main(int argc, char** argv) {
                    "sim (the stand-up plant in-process), loopback, or "
                    "dynamixel:/dev/PATH[?baud=N] (default 1000000)");
     app.add_option("--imu", o.imu,
-                   "trunk pitch source: plant (sim, the default there) or none (an upright, "
-                   "still trunk; required for loopback and dynamixel, which have no IMU)")
-        ->check(CLI::IsMember({"plant", "none"}));
+                   "trunk pitch source: plant (sim, the default there), dynamixel:ID (dynamixel: "
+                   "the IMU sub-controller with that ID on the same bus, e.g. dynamixel:200) or "
+                   "none (an upright, still trunk)");
+    app.add_option("--faults", o.faults,
+                   "dynamixel: inject faults, e.g. read=0.02,write=0.01,command=0.01,seed=3 "
+                   "(readings and writes around the joints, commands before the guard)");
+    app.add_option("--reset-after", o.resetAfter,
+                   "after a latch, request a reset this many periods later (0: stay latched)")
+        ->check(CLI::NonNegativeNumber);
     app.add_option("--joint-map", o.jointMap,
                    "dynamixel: YAML 'joints: [{name, id, direction, offset}]' in the order "
                    "hip_pitch, knee, ankle_pitch (default IDs 1, 2, 3, direction 1, offset 0)")
@@ -374,6 +450,8 @@ int main(int argc, char** argv) {
       return app.exit(e) == 0 ? 0 : 2;
     }
     (void)ex::parseRunTarget(o.target);  // usage errors before any work
+    if (o.imu) (void)ex::parseImuSpec(*o.imu);
+    if (o.faults) (void)ex::parseFaultSpec(*o.faults);
 
     ex::StandUpRunConfig cfg;
     ex::ParameterTable table;

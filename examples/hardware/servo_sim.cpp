@@ -6,7 +6,12 @@
 //   aegsbfn-servo-sim --servos 20 &      # prints /dev/pts/N
 //   DynamixelBus(SerialPort("/dev/pts/N", 1000000), params)
 //
-// Each servo is a first-order position servo (--plant none). Faults on
+// Each servo is a first-order position servo (--plant none), or the servos
+// are the three joints of the stand-up plant, built from a run's
+// config.yaml exactly as aegsbfn-standup builds it, seated on the chair
+// (--plant standup, with a trunk IMU sub-controller at --imu-id, 200 by
+// default; StandUpChainModel). Time is real time, or with --lockstep one
+// control period per Sync Write of goal positions (deterministic). Faults on
 // request: corrupted CRCs, a silent servo, slow answers, a hardware-error
 // status, and --exit-after (the device disappears). On exit it prints what
 // it received: packets, goal writes, and goals outside --safe-ticks.
@@ -14,6 +19,8 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -21,6 +28,11 @@
 #include <CLI/CLI.hpp>
 
 #include "aegsbfn/hardware/simulated_dynamixel_chain.hpp"
+#if AEGSBFN_SERVO_SIM_STANDUP
+#include "hardware/joint_map_yaml.hpp"
+#include "hardware/run_program.hpp"
+#include "hardware/standup_chain_model.hpp"
+#endif
 
 namespace {
 volatile std::sig_atomic_t stopRequested = 0;
@@ -40,11 +52,35 @@ int main(int argc, char** argv) try {
   int corruptEvery = 0, silentId = -1, delayMicros = 0, alertId = -1, alertBits = 0x20;
   double exitAfter = 0.0;
   std::vector<int> safeTicks{0, 4095};
+  std::optional<std::string> config, jointMap;
+  std::optional<int> imuId;
+  bool lockstep = false;
+  double period = 0.01;
   app.add_option("--servos", servos, "number of servos, IDs 1..N (ignored with --ids)")
       ->check(CLI::Range(1, 252));
   app.add_option("--ids", ids, "explicit servo IDs, e.g. --ids 1 2 7")->check(CLI::Range(0, 252));
-  app.add_option("--plant", plant, "servo model: 'none' (first-order servos)")
-      ->check(CLI::IsMember({"none"}));
+  app.add_option("--plant", plant,
+                 "servo model: 'none' (first-order servos) or 'standup' (the stand-up plant's "
+                 "hip_pitch, knee, ankle_pitch as the servos of --joint-map, IDs 1 2 3 by default)")
+      ->check(CLI::IsMember({"none", "standup"}));
+  app.add_option("--config", config,
+                 "standup: the run's config.yaml that builds the task (default: the defaults of "
+                 "aegsbfn-standup)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--joint-map", jointMap,
+                 "standup: YAML 'joints: [{name, id, direction, offset}]' in the order hip_pitch, "
+                 "knee, ankle_pitch (the file aegsbfn-run reads)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--imu-id", imuId,
+                 "ID of the trunk IMU sub-controller (standup: default 200; none: no IMU unless "
+                 "given, and then it reads zeros)")
+      ->check(CLI::Range(0, 252));
+  app.add_flag("--lockstep", lockstep,
+               "move on by one control period after each Sync Write of goal positions, never by "
+               "real time (deterministic)");
+  app.add_option("--period", period,
+                 "none: the control period of --lockstep, s (standup: the task's dt)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--time-constant", timeConstant, "first-order servo time constant, s")
       ->check(CLI::PositiveNumber);
   app.add_option("--corrupt-every", corruptEvery, "corrupt the CRC of every K-th answer (0: never)")
@@ -65,13 +101,40 @@ int main(int argc, char** argv) try {
       ->expected(2);
   CLI11_PARSE(app, argc, argv);
 
-  if (ids.empty())
-    for (int i = 1; i <= servos; ++i) ids.push_back(i);
   aegsbfn::dynamixel::SimulatedServoOptions options;
   options.timeConstant = timeConstant;
   options.safeMinTick = safeTicks[0];
   options.safeMaxTick = safeTicks[1];
-  aegsbfn::dynamixel::PtyDynamixelDevice device(ids, options);
+  options.lockstepPeriod = lockstep ? period : 0.0;
+  options.imuId = imuId.value_or(-1);
+  aegsbfn::dynamixel::ServoChainModel* model = nullptr;
+#if AEGSBFN_SERVO_SIM_STANDUP
+  namespace ex = aegsbfn::examples;
+  std::unique_ptr<ex::StandUpChainModel> standUp;
+  if (plant == "standup") {
+    ex::StandUpRunConfig cfg;
+    ex::ParameterTable table;
+    cfg.declare(table);
+    if (config) table.load(*config);
+    cfg.validate();
+    const std::vector<std::string> names{"hip_pitch", "knee", "ankle_pitch"};
+    const auto map = ex::readJointMap(jointMap.value_or(""), names);
+    ids.clear();
+    for (const auto& j : map) ids.push_back(j.id);
+    standUp = std::make_unique<ex::StandUpChainModel>(cfg.task, map);
+    model = standUp.get();
+    options.lockstepPeriod = lockstep ? cfg.task.dt : 0.0;
+    options.imuId = imuId.value_or(aegsbfn::dynamixel::trunk_imu::defaultId);
+  }
+#else
+  if (plant == "standup")
+    throw std::runtime_error("--plant standup needs the Simbody bridge, which this build lacks");
+#endif
+  if (plant == "none" && (config || jointMap))
+    throw std::runtime_error("--config and --joint-map belong to --plant standup");
+  if (ids.empty())
+    for (int i = 1; i <= servos; ++i) ids.push_back(i);
+  aegsbfn::dynamixel::PtyDynamixelDevice device(ids, options, model);
   auto& f = device.faults();
   f.corruptEvery = corruptEvery;
   f.silentId = silentId;
@@ -94,7 +157,18 @@ int main(int argc, char** argv) try {
   const auto& chain = device.chain();
   std::cerr << "aegsbfn-servo-sim: " << chain.packets() << " packets, " << chain.goalWrites()
             << " goal writes, " << chain.unsafeGoals() << " unsafe goals, " << device.bytesIn()
-            << " bytes in, " << device.bytesOut() << " bytes out\n";
+            << " bytes in, " << device.bytesOut() << " bytes out, " << chain.lockstepSteps()
+            << " lockstep periods, " << chain.imuReads() << " IMU reads\n";
+#if AEGSBFN_SERVO_SIM_STANDUP
+  if (standUp)
+    std::cerr << "aegsbfn-servo-sim: plant: " << standUp->steps()
+              << " periods to t = " << standUp->time() << " s, " << standUp->goalClamps()
+              << " goals clamped, " << standUp->droppedPeriods()
+              << " periods dropped (behind real time)"
+              << (standUp->failure().empty() ? std::string()
+                                             : ", simulation failure: " + standUp->failure())
+              << "\n";
+#endif
   return 0;
 } catch (const std::exception& e) {
   std::cerr << "aegsbfn-servo-sim: " << e.what() << '\n';

@@ -320,3 +320,97 @@ TEST_CASE("A guarded policy that sends NaN and wild targets puts no unsafe goal 
   CHECK(guard.counters().positionClamps > 0);
   CHECK(guard.hardware().counters().crcErrors > 0);
 }
+
+namespace {
+
+// A model whose joints jump to their goals at each step and whose trunk
+// reports the steps taken, so that the bytes read back can be predicted.
+class StepCountingModel final : public dxl::ServoChainModel {
+ public:
+  explicit StepCountingModel(std::size_t n) : ticks_(n, 2048.0), goals_(n, 2048) {}
+  void setGoal(std::size_t servo, std::int32_t tick) override { goals_[servo] = tick; }
+  void advance(double dt) override {
+    time_ += dt;
+    ++steps_;
+    for (std::size_t i = 0; i < ticks_.size(); ++i) ticks_[i] = goals_[i];
+  }
+  [[nodiscard]] double positionTicks(std::size_t servo) const override { return ticks_[servo]; }
+  [[nodiscard]] double velocityTicksPerSecond(std::size_t) const override { return 0.0; }
+  [[nodiscard]] bool unsafeGoal(std::size_t, std::int32_t tick) const override {
+    return tick > 3000;
+  }
+  [[nodiscard]] dxl::TrunkImuFields trunk() const override {
+    return {
+        .pitchRate = -0.25 * double(steps_), .pitch = 0.125 * double(steps_), .chestHeight = 0.3};
+  }
+  [[nodiscard]] double time() const override { return time_; }
+
+ private:
+  std::vector<double> ticks_;
+  std::vector<std::int32_t> goals_;
+  double time_ = 0.0;
+  int steps_ = 0;
+};
+
+}  // namespace
+
+TEST_CASE(
+    "Simulated chain in lockstep: one period per Sync Write of goals, a trunk IMU "
+    "sub-controller read with Read, goals the model calls unsafe counted",
+    "[hardware][dynamixel]") {
+  StepCountingModel model(2);
+  dxl::SimulatedServoOptions options;
+  options.lockstepPeriod = 0.01;
+  options.imuId = dxl::trunk_imu::defaultId;
+  dxl::PtyDynamixelDevice device({1, 2}, options, &model);
+  aegsbfn::DynamixelBusParams p = twoJoints();
+  p.joints[1].offset = 0.0;
+  DynamixelBus<> bus(SerialPort(device.path(), 1000000), p);
+  REQUIRE(bus.configure());
+  REQUIRE(bus.activate());
+
+  // No Sync Write yet: the device does not move, however long it waits.
+  aegsbfn::TrunkImuReading imu;
+  REQUIRE(aegsbfn::readTrunkImu(bus, dxl::trunk_imu::defaultId, imu));
+  CHECK(imu.pitch == 0.0);
+  CHECK(imu.chestHeight == Approx(0.3).epsilon(1e-7));  // float32
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  std::array<std::uint8_t, 4> millis{};
+  REQUIRE(bus.readRegisters(dxl::trunk_imu::defaultId, dxl::trunk_imu::millis, millis));
+  CHECK(millis == std::array<std::uint8_t, 4>{0, 0, 0, 0});
+  std::array<std::uint8_t, 3> header{};
+  REQUIRE(bus.readRegisters(dxl::trunk_imu::defaultId, dxl::trunk_imu::modelNumber, header));
+  CHECK(header[0] == (dxl::trunk_imu::modelNumberValue & 0xFF));
+  CHECK(header[1] == (dxl::trunk_imu::modelNumberValue >> 8));
+
+  aegsbfn::JointCommand c;
+  c.positions = Eigen::Vector2d(0.5, -0.25);
+  for (int k = 1; k <= 3; ++k) {
+    REQUIRE(bus.write(c));
+    aegsbfn::JointState s;
+    REQUIRE(bus.read(s));  // the Sync Read follows the Sync Write: one period on
+    CHECK(s.positions[0] == bus.fromTick(0, bus.toTick(0, 0.5)));
+    REQUIRE(aegsbfn::readTrunkImu(bus, dxl::trunk_imu::defaultId, imu));
+    CHECK(imu.pitch == 0.125 * k);
+    CHECK(imu.pitchRate == -0.25 * k);
+  }
+  REQUIRE(bus.readRegisters(dxl::trunk_imu::defaultId, dxl::trunk_imu::millis, millis));
+  CHECK(millis[0] == 30);  // three periods of 10 ms
+
+  // A goal the model calls unsafe (tick > 3000: q > 1.46 rad) is counted.
+  c.positions = Eigen::Vector2d(1.6, 0.0);
+  REQUIRE(bus.write(c));
+  aegsbfn::JointState s;
+  REQUIRE(bus.read(s));
+  // An ID that is no device times out, naming it.
+  const aegsbfn::HardwareStatus missing = aegsbfn::readTrunkImu(bus, 201, imu);
+  CHECK(missing.code == HardwareStatusCode::Timeout);
+  CHECK(missing.detail.find("id 201") != std::string::npos);
+  device.stop();
+  CHECK(device.chain().lockstepSteps() == 4);
+  CHECK(device.chain().goalWrites() == 8);
+  CHECK(device.chain().unsafeGoals() == 1);
+  CHECK(device.chain().imuReads() == 7);
+  CHECK_THROWS_WITH(dxl::SimulatedDynamixelChain({1, 200}, options),
+                    "SimulatedDynamixelChain: the IMU's id 200 is also a servo's");
+}

@@ -4,7 +4,11 @@
 // in-process (the same joint trajectory, bit for bit, as aegsbfn-standup's
 // own greedy replay of it, and zero interventions), on the loopback (the IMU
 // refusal, then counted periods), and over a pseudo-terminal on
-// aegsbfn-servo-sim (no failed read, no unsafe goal counted by the device).
+// aegsbfn-servo-sim (no failed read, no unsafe goal counted by the device),
+// and on aegsbfn-servo-sim --plant standup --lockstep, where the same
+// checkpoint over the bus, reading the trunk from the IMU sub-controller,
+// follows its in-process run within the bus's quantisation with zero
+// interventions, and with faults injected puts no unsafe goal on the device.
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -12,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -22,6 +27,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "hardware/run_options.hpp"
 #include "hardware/run_program.hpp"
 
 #if !defined(AEGSBFN_RUN_EXE) || !defined(AEGSBFN_STANDUP_EXE) || !defined(AEGSBFN_SERVO_SIM)
@@ -101,6 +107,66 @@ fs::path trainCheckpoint(const fs::path& dir) {
 
 int runProgram(const std::string& args, const fs::path& log) {
   return shell(std::string(AEGSBFN_RUN_EXE) + " " + args + " >" + log.string() + " 2>&1");
+}
+
+/// aegsbfn-servo-sim as a child process: its terminal's path, then (finish)
+/// its summary after SIGTERM.
+class ServoSim {
+ public:
+  explicit ServoSim(const std::vector<std::string>& extra) {
+    int fds[2];
+    REQUIRE(::pipe(fds) == 0);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, fds[1], 1);
+    posix_spawn_file_actions_adddup2(&actions, fds[1], 2);
+    posix_spawn_file_actions_addclose(&actions, fds[0]);
+    std::vector<std::string> args{AEGSBFN_SERVO_SIM};
+    args.insert(args.end(), extra.begin(), extra.end());
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    REQUIRE(::posix_spawn(&pid_, AEGSBFN_SERVO_SIM, &actions, nullptr, argv.data(), environ) == 0);
+    posix_spawn_file_actions_destroy(&actions);
+    ::close(fds[1]);
+    out_ = ::fdopen(fds[0], "r");
+    REQUIRE(out_ != nullptr);
+    char line[512] = {};
+    REQUIRE(std::fgets(line, sizeof line, out_) != nullptr);
+    path_ = line;
+    while (!path_.empty() && (path_.back() == '\n' || path_.back() == '\r')) path_.pop_back();
+    REQUIRE(path_.rfind("/dev/pts/", 0) == 0);
+  }
+  ServoSim(const ServoSim&) = delete;
+  ServoSim& operator=(const ServoSim&) = delete;
+  ~ServoSim() {
+    if (out_) (void)finish();
+  }
+  [[nodiscard]] const std::string& path() const noexcept { return path_; }
+  /// Stops the device and returns what it printed after the path.
+  std::string finish() {
+    ::kill(pid_, SIGTERM);
+    std::string rest;
+    char line[512] = {};
+    while (std::fgets(line, sizeof line, out_)) rest += line;
+    std::fclose(out_);
+    out_ = nullptr;
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+    return rest;
+  }
+
+ private:
+  pid_t pid_ = 0;
+  FILE* out_ = nullptr;
+  std::string path_;
+};
+
+/// The whole number printed right after `key` in `text` (-1 if absent).
+long long numberAfter(const std::string& text, const std::string& key) {
+  const std::size_t at = text.find(key);
+  if (at == std::string::npos) return -1;
+  return std::stoll(text.substr(at + key.size()));
 }
 
 }  // namespace
@@ -279,4 +345,130 @@ TEST_CASE("aegsbfn-run: --target sim, loopback and dynamixel:PATH with a baud ra
   CHECK_THROWS_WITH(parseRunTarget("dynamixel:/dev/x?speed=1"),
                     "--target: expected '?baud=N' after the device path, got '?speed=1'");
   CHECK_THROWS_AS(parseRunTarget("dynamixel:/dev/x?baud=fast"), UsageError);
+}
+
+TEST_CASE(
+    "aegsbfn-run over dynamixel: on aegsbfn-servo-sim --plant standup --lockstep the "
+    "checkpoint follows its in-process run within the bus quantisation, zero interventions",
+    "[hardware][program][dynamixel][simbody]") {
+  const fs::path dir = freshDir("standup-bus");
+  const fs::path ckpt = trainCheckpoint(dir);
+  const std::string config = (dir / "train" / "config.yaml").string();
+  REQUIRE(runProgram(
+              "--checkpoint " + ckpt.string() + " --target sim --out " + (dir / "sim.csv").string(),
+              dir / "sim.log") == 0);
+  ServoSim device({"--plant", "standup", "--lockstep", "--config", config, "--exit-after", "120"});
+  // A long answer timeout: on a loaded machine a late answer must not be a
+  // failed read, so the run is the same on any machine.
+  const int rc = runProgram(
+      "--checkpoint " + ckpt.string() + " --target dynamixel:" + device.path() +
+          " --imu dynamixel:200 --bus-timeout-us 2000000 " + "--out " + (dir / "dxl.csv").string(),
+      dir / "dxl.log");
+  const std::string summary = device.finish();
+  INFO(slurp(dir / "dxl.log"));
+  INFO(summary);
+  REQUIRE(rc == 0);
+  const Csv sim = readCsv(dir / "sim.csv");
+  const Csv bus = readCsv(dir / "dxl.csv");
+  REQUIRE(sim.rows.size() == 100);
+  REQUIRE(bus.rows.size() == 100);
+  // One Sync Write per period, each one control period of the plant.
+  CHECK(numberAfter(summary, "packets, ") == 300);  // "N goal writes"
+  CHECK(summary.find(" 0 unsafe goals") != std::string::npos);
+  CHECK(numberAfter(summary, "bytes out, ") == 100);  // "N lockstep periods"
+  CHECK(numberAfter(summary, "plant: ") == 100);
+  CHECK(summary.find("0 goals clamped") != std::string::npos);
+
+  // Period 0 is the same seated state read through the bus: joint angles
+  // within half a tick, the trunk within float32 rounding.
+  const double halfTick = std::numbers::pi / 4096.0;
+  for (const char* j : {"q_hip_pitch", "q_knee", "q_ankle_pitch"})
+    CHECK(std::abs(bus.at(0, j) - sim.at(0, j)) <= halfTick + 1e-12);
+  CHECK(std::abs(bus.at(0, "chest_height") - sim.at(0, "chest_height")) <= 1e-6);
+  CHECK(std::abs(bus.at(0, "trunk_pitch") - sim.at(0, "trunk_pitch")) <= 1e-6);
+  // The whole trace: within the documented tolerance (docs/hardware.md).
+  double maxJoint = 0.0, maxChest = 0.0, chestMoved = 0.0;
+  for (std::size_t k = 0; k < 100; ++k) {
+    for (const char* j : {"q_hip_pitch", "q_knee", "q_ankle_pitch"})
+      maxJoint = std::max(maxJoint, std::abs(bus.at(k, j) - sim.at(k, j)));
+    maxChest = std::max(maxChest, std::abs(bus.at(k, "chest_height") - sim.at(k, "chest_height")));
+    chestMoved =
+        std::max(chestMoved, std::abs(sim.at(k, "chest_height") - sim.at(0, "chest_height")));
+  }
+  INFO("max joint difference " << maxJoint << " rad, max chest difference " << maxChest
+                               << " m, chest moved " << chestMoved << " m");
+  CHECK(chestMoved > 0.01);  // the controller did move the robot
+  CHECK(maxJoint <= 0.01);
+  CHECK(maxChest <= 0.005);
+  CHECK(maxJoint > 0.0);  // the bus is not transparent: ticks
+  const std::size_t last = 99;
+  CHECK(bus.at(last, "periods") == 100);
+  for (const char* c :
+       {"position_clamps", "velocity_limits", "acceleration_limits", "ramp_limits",
+        "start_rejections", "reflex_trips", "held_commands", "safe_hold_latches", "failed_reads",
+        "failed_writes", "stale_reads", "non_finite_states", "non_finite_commands"})
+    CHECK(bus.at(last, c) == 0);
+  CHECK(slurp(dir / "dxl.log").find("interventions 0") != std::string::npos);
+  CHECK(slurp(dir / "dxl.log").find("imu_failures=0") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE(
+    "aegsbfn-run over dynamixel with faults injected: no unsafe goal reaches the stand-up "
+    "device, counted by the device",
+    "[hardware][program][dynamixel][simbody]") {
+  const fs::path dir = freshDir("standup-faults");
+  const fs::path ckpt = trainCheckpoint(dir);
+  const std::string config = (dir / "train" / "config.yaml").string();
+  ServoSim device({"--plant", "standup", "--lockstep", "--config", config, "--exit-after", "120"});
+  const int rc =
+      runProgram("--checkpoint " + ckpt.string() + " --target dynamixel:" + device.path() +
+                     " --imu dynamixel:200 --bus-timeout-us 2000000 --periods 300 --reset-after 5 "
+                     "--faults read=0.05,write=0.02,command=0.05,seed=3 --out " +
+                     (dir / "faults.csv").string(),
+                 dir / "faults.log");
+  const std::string summary = device.finish();
+  const std::string log = slurp(dir / "faults.log");
+  INFO(log);
+  INFO(summary);
+  CHECK((rc == 0 || rc == 3));
+  const Csv c = readCsv(dir / "faults.csv");
+  REQUIRE(c.rows.size() == 300);
+  const std::size_t last = 299;
+  // Faults of every kind were injected and the guard saw them.
+  CHECK(numberAfter(log, "injected: commands=") >= 5);
+  for (const char* kind : {"non_finite_reading=", "dropped_read=", "dropped_write="})
+    CHECK(numberAfter(log, kind) >= 1);
+  CHECK(c.at(last, "non_finite_commands") >= 1);
+  CHECK(c.at(last, "position_clamps") >= 1);  // the +-1e300 targets
+  CHECK(c.at(last, "non_finite_states") >= 1);
+  CHECK(c.at(last, "safe_hold_latches") >= 1);
+  CHECK(c.at(last, "resets") >= 1);
+  // And the device received goals, none of them unsafe (outside a joint's
+  // limits by more than half a tick).
+  CHECK(numberAfter(summary, "packets, ") >= 600);
+  CHECK(summary.find(" 0 unsafe goals") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("aegsbfn-run: --imu and --faults are parsed, bad ones named", "[hardware][program]") {
+  using aegsbfn::examples::ImuSpec;
+  using aegsbfn::examples::parseFaultSpec;
+  using aegsbfn::examples::parseImuSpec;
+  CHECK(parseImuSpec("plant").kind == ImuSpec::Kind::Plant);
+  CHECK(parseImuSpec("none").kind == ImuSpec::Kind::None);
+  CHECK(parseImuSpec("dynamixel:200").id == 200);
+  CHECK_THROWS_WITH(parseImuSpec("chest"),
+                    "--imu: expected plant, none or dynamixel:ID, got 'chest'");
+  CHECK_THROWS_AS(parseImuSpec("dynamixel:300"), aegsbfn::examples::UsageError);
+  const auto f = parseFaultSpec("read=0.02,command=0.5,seed=9");
+  CHECK(f.readRate == 0.02);
+  CHECK(f.writeRate == 0.0);
+  CHECK(f.commandRate == 0.5);
+  CHECK(f.seed == 9);
+  CHECK_THROWS_WITH(parseFaultSpec("read=2"), "--faults: read: expected a rate in [0, 1], got '2'");
+  CHECK_THROWS_WITH(parseFaultSpec("spikes=0.1"),
+                    "--faults: unknown key 'spikes' (keys read, write, command, seed)");
+  CHECK_THROWS_WITH(parseFaultSpec("read"),
+                    "--faults: expected KEY=VALUE (keys read, write, command, seed), got 'read'");
 }

@@ -20,12 +20,16 @@
 // packet with the alert bit set makes read() fail with DeviceFault, giving
 // the servo's Hardware Error Status bits. Faults are values, never thrown.
 // A device that disappears gives DeviceFault ("device gone").
+// readRegisters() reads any device on the bus (one Read, 0x02), and
+// readTrunkImu() the trunk block of an IMU sub-controller
+// (dynamixel::trunk_imu).
 //
 // Thread safety: one thread per bus.
 #pragma once
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -196,6 +200,50 @@ class DynamixelBus {
     return j.direction * (t - params_.zeroTick) * params_.radiansPerTick + j.offset;
   }
 
+  /// One Read (0x02) of out.size() bytes at `address` from device `device`
+  /// (any device on the bus, e.g. an IMU sub-controller), with the bus's
+  /// timeout and retries. Fills `out` only on success.
+  HardwareStatus readRegisters(int device, std::uint16_t address, std::span<std::uint8_t> out) {
+    if (device < 0 || device > 252 || out.empty() || out.size() > 1024)
+      return HardwareStatus::failure(
+          HardwareStatusCode::OutOfRange,
+          concat("DynamixelBus: readRegisters(id ", device, ", ", out.size(),
+                 " bytes): expected an id in [0, 252] and 1 to 1024 bytes"));
+    const auto from = static_cast<std::uint8_t>(device);
+    HardwareStatus last;
+    for (int attempt = 0; attempt <= params_.retries; ++attempt) {
+      if (attempt > 0) ++counters_.retries;
+      dynamixel::PacketBuilder b(tx_);
+      b.begin(from, dynamixel::Instruction::Read);
+      b.addU16(address);
+      b.addU16(static_cast<std::uint16_t>(out.size()));
+      b.finish();
+      if (HardwareStatus s = send(); !s) return s;
+      const Receive r = receiveFrom(from);
+      if (r == Receive::Gone) return gone();
+      if (r == Receive::Ok) {
+        const auto& p = decoder_.packet();
+        if (p.error() != dynamixel::StatusError::None)
+          return HardwareStatus::failure(
+              HardwareStatusCode::DeviceFault,
+              concat("DynamixelBus: id ", device, " reports ", toString(p.error())));
+        if (p.paramCount < 1 + out.size()) {
+          ++counters_.crcErrors;
+          last = HardwareStatus::failure(HardwareStatusCode::CommunicationError,
+                                         concat("DynamixelBus: short answer from id ", device));
+          continue;
+        }
+        std::copy(p.params.begin() + 1, p.params.begin() + 1 + out.size(), out.begin());
+        return {};
+      }
+      last = HardwareStatus::failure(
+          r == Receive::Crc ? HardwareStatusCode::CommunicationError : HardwareStatusCode::Timeout,
+          concat("DynamixelBus: ", r == Receive::Crc ? "corrupted answer (CRC)" : "no answer",
+                 " from id ", device, " after ", params_.retries + 1, " attempts"));
+    }
+    return last;
+  }
+
   [[nodiscard]] const DynamixelBusCounters& counters() const noexcept { return counters_; }
   [[nodiscard]] const DynamixelBusParams& params() const noexcept { return params_; }
   [[nodiscard]] Port& port() noexcept { return port_; }
@@ -286,7 +334,10 @@ class DynamixelBus {
   enum class Receive { Ok, Timeout, Crc, Gone };
 
   // Waits for a valid status packet from joint i's servo (others are skipped).
-  Receive receive(std::size_t i) {
+  Receive receive(std::size_t i) { return receiveFrom(id(i)); }
+
+  // Waits for a valid status packet from device `from` (others are skipped).
+  Receive receiveFrom(std::uint8_t from) {
     const auto deadline = std::chrono::steady_clock::now() + params_.timeout;
     for (;;) {
       while (rxPos_ < rxSize_) {
@@ -298,7 +349,7 @@ class DynamixelBus {
         if (r == dynamixel::DecodeResult::Packet &&
             decoder_.packet().instruction ==
                 static_cast<std::uint8_t>(dynamixel::Instruction::Status) &&
-            decoder_.packet().id == id(i)) {
+            decoder_.packet().id == from) {
           return Receive::Ok;
         }
       }
@@ -386,6 +437,31 @@ class DynamixelBus {
   std::size_t rxPos_ = 0, rxSize_ = 0;
   std::chrono::steady_clock::time_point start_;
 };
+
+/// The trunk state read from an IMU sub-controller (dynamixel::trunk_imu).
+struct TrunkImuReading {
+  double pitchRate = 0.0;    ///< rad/s
+  double pitch = 0.0;        ///< rad, forward lean > 0
+  double chestHeight = 0.0;  ///< m
+};
+
+/// One Read of the trunk block (rate, pitch, chest height: 12 bytes at
+/// trunk_imu::trunkPitchRate) from the IMU sub-controller `device`.
+template <class Bus>
+HardwareStatus readTrunkImu(Bus& bus, int device, TrunkImuReading& out) {
+  std::array<std::uint8_t, dynamixel::trunk_imu::trunkBlockBytes> raw{};
+  if (HardwareStatus s = bus.readRegisters(device, dynamixel::trunk_imu::trunkPitchRate, raw); !s)
+    return s;
+  const auto f32 = [&](std::size_t at) {
+    const std::uint32_t v = std::uint32_t(raw[at]) | (std::uint32_t(raw[at + 1]) << 8) |
+                            (std::uint32_t(raw[at + 2]) << 16) | (std::uint32_t(raw[at + 3]) << 24);
+    return static_cast<double>(std::bit_cast<float>(v));
+  };
+  out.pitchRate = f32(0);
+  out.pitch = f32(4);
+  out.chestHeight = f32(8);
+  return {};
+}
 
 static_assert(JointHardware<DynamixelBus<SerialPort>>, "DynamixelBus must satisfy JointHardware");
 

@@ -48,6 +48,28 @@ inline constexpr std::uint16_t presentVelocity = 128;     ///< 4 bytes, signed, 
 inline constexpr std::uint16_t presentPosition = 132;     ///< 4 bytes, signed, 4096 per turn
 }  // namespace xseries
 
+/// The control table of the trunk IMU sub-controller of this project (the
+/// device `aegsbfn-servo-sim --imu-id` answers as, and a robot's own board
+/// can mimic). It follows ROBOTIS' sub-controllers (the OpenCR of ROBOTIS
+/// OP3 sits at ID 200 on the servo bus; its control table starts with the
+/// model number, firmware version and ID, and holds the IMU's readings as
+/// little-endian IEEE 754 float32 fields read with Read or Sync Read). Here
+/// the fields are the fused sagittal trunk state a stand-up controller
+/// observes: one Read of `trunkBlockBytes` at `trunkPitchRate` returns rate,
+/// pitch and chest height (docs/hardware.md, "The trunk IMU on the bus").
+namespace trunk_imu {
+inline constexpr int defaultId = 200;
+inline constexpr std::uint16_t modelNumberValue = 0xAE01;  ///< this project's IMU model
+inline constexpr std::uint16_t modelNumber = 0;            ///< 2 bytes, read only
+inline constexpr std::uint16_t firmwareVersion = 6;        ///< 1 byte
+inline constexpr std::uint16_t id = 7;                     ///< 1 byte
+inline constexpr std::uint16_t millis = 10;                ///< 4 bytes, device time, ms
+inline constexpr std::uint16_t trunkPitchRate = 128;       ///< float32, rad/s (forward > 0)
+inline constexpr std::uint16_t trunkPitch = 132;           ///< float32, rad (forward lean > 0)
+inline constexpr std::uint16_t chestHeight = 136;          ///< float32, m (diagnostics)
+inline constexpr std::uint16_t trunkBlockBytes = 12;       ///< rate, pitch, chest height
+}  // namespace trunk_imu
+
 /// The "Error" byte of a status packet: bit 7 is the hardware-error alert
 /// (details in Hardware Error Status), bits 0-6 a processing error number.
 enum class StatusError : std::uint8_t {
