@@ -37,6 +37,7 @@
 #include "aegsbfn/io/agent_checkpoint.hpp"
 #include "aegsbfn/learning/low_pass_noise.hpp"
 #include "common/learning_program.hpp"
+#include "common/model_files.hpp"
 #include "stamping/stamping_task.hpp"
 
 namespace {
@@ -155,9 +156,11 @@ struct StampingSetup {
   std::int64_t fullTrials = 0;
 
   void declare(ParameterTable& t) {
-    t.add("task.model_file", &task.modelFile, "robot URDF (default: models/hoap1/hoap1.urdf)");
+    t.add("task.model_file", &task.modelFile,
+          "robot URDF, a relative path from the working directory (default: the project's "
+          "models/hoap1/hoap1.urdf)");
     t.add("task.gait_file", &task.gaitFile,
-          "gait template CSV (default: models/hoap1/stamping_gait.csv)");
+          "gait template CSV (default: the project's models/hoap1/stamping_gait.csv)");
     t.add("task.dt", &task.dt, "control period, s (must equal agent.dt and the template's rows)");
     t.add("task.u_max", &task.uMax, "largest change of p per step, m (clip; = agent.u_max)");
     t.add("task.p_max", &task.pMax, "largest |p|, m");
@@ -194,7 +197,12 @@ struct StampingSetup {
                  "with --replay or --policy: show the trial in the Simbody visualizer");
   }
 
-  [[nodiscard]] StampingTask makeTask() const {
+  /// The task: the model files' paths made absolute (resolvedModelPath, so
+  /// config.yaml and the run identity name the files read), each file read
+  /// (a missing or bad one is named by its key).
+  [[nodiscard]] StampingTask makeTask() {
+    task.modelFile = aegsbfn::examples::resolvedModelPath(task.modelFile);
+    task.gaitFile = aegsbfn::examples::resolvedModelPath(task.gaitFile);
     if (task.dt != agent.dt)
       throw std::invalid_argument("task.dt = " + std::to_string(task.dt) +
                                   " differs from agent.dt = " + std::to_string(agent.dt));
@@ -203,6 +211,19 @@ struct StampingSetup {
                                   std::to_string(task.uMax));
     if (logEvery < 0)
       throw std::invalid_argument("task.log_every must be >= 0, got " + std::to_string(logEvery));
+    task.validate();
+    aegsbfn::examples::requireReadableFile("task.model_file", task.modelFile);
+    aegsbfn::examples::requireReadableFile("task.gait_file", task.gaitFile);
+    try {
+      (void)aegsbfn::readUrdf(task.modelFile);
+    } catch (const std::runtime_error& e) {
+      throw std::invalid_argument(std::string("task.model_file: ") + e.what());
+    }
+    try {
+      (void)aegsbfn::examples::readStampingGait(task.gaitFile, task.dt);
+    } catch (const std::runtime_error& e) {
+      throw std::invalid_argument(std::string("task.gait_file: ") + e.what());
+    }
     StampingTask t(task);
     t.setRecording(true);
     return t;
@@ -211,6 +232,11 @@ struct StampingSetup {
     Noise::Params p = noise;
     p.dt = dt;
     return Noise(p);
+  }
+
+  /// The files of the run identity (their content is hashed into it).
+  [[nodiscard]] std::vector<std::string> modelFiles() const {
+    return {task.modelFile, task.gaitFile};
   }
 
   /// Writes one trial's outputs into `dir` and prints its outcome.

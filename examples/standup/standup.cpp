@@ -77,8 +77,8 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
   std::optional<aegsbfn::SuccessSettling> settling;
   std::optional<std::ofstream> settleCsv;
   std::int64_t perturbedEpisodes = 20;
-  mutable Eigen::Vector3d targetLower = Eigen::Vector3d::Zero();  ///< of makeTask()'s task
-  mutable Eigen::Vector3d targetUpper = Eigen::Vector3d::Zero();
+  Eigen::Vector3d targetLower = Eigen::Vector3d::Zero();  ///< of makeTask()'s task
+  Eigen::Vector3d targetUpper = Eigen::Vector3d::Zero();
   std::optional<std::string> replay;
   std::vector<std::string> inspect;
   bool visualize = false;
@@ -105,7 +105,7 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
         ->check(CLI::ExistingFile);
   }
 
-  [[nodiscard]] StandUpTask makeTask() const {
+  [[nodiscard]] StandUpTask makeTask() {
     StandUpTask t = StandUpSetup::makeTask();
     t.setRecording(true);
     targetLower = t.targetLower();
@@ -408,7 +408,7 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
   }
 
   // The run's counters at a checkpoint, restored by --resume (the task's own
-  // count only the trials of this invocation), and the model files of the run identity.
+  // count only the trials of this invocation).
   void addRunCounters(std::vector<std::pair<std::string, std::uint64_t>>& c,
                       const StandUpTask& t) const {
     c.emplace_back("action_clips", clipsBefore + std::uint64_t(t.actionClips()));
@@ -419,9 +419,6 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
     clipsBefore = c.at("action_clips");
     clampsBefore = c.at("target_clamps");
     if (c.at("first_success_trial") > 0) firstSuccess = c.at("first_success_trial");
-  }
-  [[nodiscard]] std::vector<std::string> modelFiles() const {
-    return {task.robotUrdf, task.chairUrdf};
   }
   std::uint64_t clipsBefore = 0, clampsBefore = 0;
 

@@ -28,10 +28,14 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "aegsbfn/learning/success_settling.hpp"
 #include "aegsbfn/learning/value_scaled_low_pass_noise.hpp"
+#include "aegsbfn/simbody/urdf_reader.hpp"
 #include "common/learning_program.hpp"
+#include "common/model_files.hpp"
 #include "common/parameter_table.hpp"
 #include "standup/standup_task.hpp"
 
@@ -81,6 +85,12 @@ struct StandUpSetup {
 
   /// The task.* and noise.* keys (run.* and agent.* are RunConfig's and AgentConfig's).
   void declare(ParameterTable& t) {
+    t.add("task.model_file", &task.robotUrdf,
+          "robot URDF, a relative path from the working directory (default: the project's "
+          "models/hoap1/hoap1.urdf)");
+    t.add("task.chair_file", &task.chairUrdf,
+          "chair URDF, its first collision box the seat (default: the project's "
+          "models/hoap1/chair.urdf)");
     t.add("task.dt", &task.dt, "control period, s (must equal agent.dt)");
     t.add("task.trial_seconds", &task.trialSeconds, "trial length t_total, s");
     t.add("task.u_max", &task.uMax,
@@ -143,8 +153,8 @@ struct StandUpSetup {
           "episode's after every N trials");
   }
 
-  /// Throws std::invalid_argument when the task and agent disagree or a
-  /// task.* parameter is bad.
+  /// Throws std::invalid_argument when the task and agent disagree, a
+  /// task.* parameter is bad or a model file cannot be read (naming its key).
   void validate() const {
     if (task.dt != agent.dt)
       throw std::invalid_argument("task.dt = " + std::to_string(task.dt) +
@@ -157,12 +167,31 @@ struct StandUpSetup {
                                   std::to_string(trajectoryEvery));
     perturbation.validate();
     task.validate();
+    requireReadableFile("task.model_file", task.robotUrdf);
+    requireReadableFile("task.chair_file", task.chairUrdf);
   }
 
-  /// The task of these parameters (after validate()).
-  [[nodiscard]] StandUpTask makeTask() const {
+  /// The task of these parameters: the model files' paths made absolute
+  /// (resolvedModelPath, so config.yaml and the run identity name the files
+  /// read), validate(), each file parsed (a bad one is named by its key).
+  [[nodiscard]] StandUpTask makeTask() {
+    task.robotUrdf = resolvedModelPath(task.robotUrdf);
+    task.chairUrdf = resolvedModelPath(task.chairUrdf);
     validate();
+    for (const auto& [key, path] : {std::pair{"task.model_file", &task.robotUrdf},
+                                    std::pair{"task.chair_file", &task.chairUrdf}}) {
+      try {
+        (void)readUrdf(*path);
+      } catch (const std::runtime_error& e) {
+        throw std::invalid_argument(std::string(key) + ": " + e.what());
+      }
+    }
     return StandUpTask(task);
+  }
+
+  /// The files of the run identity (their content is hashed into it).
+  [[nodiscard]] std::vector<std::string> modelFiles() const {
+    return {task.robotUrdf, task.chairUrdf};
   }
 
   /// The noise with control period dt; validates the settling parameters with it.

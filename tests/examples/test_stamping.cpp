@@ -40,6 +40,21 @@ int run(const std::string& args) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+/// Runs aegsbfn-stamping with stdout and stderr into `log`; returns the exit status.
+int runLogged(const std::string& args, const fs::path& log) {
+  const std::string cmd =
+      std::string(AEGSBFN_STAMPING_EXE) + " " + args + " >" + log.string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string fileText(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 std::vector<std::string> lines(const fs::path& file) {
   std::ifstream in(file);
   std::vector<std::string> out;
@@ -333,4 +348,67 @@ TEST_CASE("aegsbfn-stamping: the baselines, a short run's outputs and bad input"
   std::ofstream(bad / "c.yaml") << "task:\n  u_max: 0.001\n";
   CHECK(run("--trials 1 --config " + (bad / "c.yaml").string()) == 2);  // != agent.u_max
   CHECK(run("--visualize --trials 1") == 2);
+}
+
+TEST_CASE(
+    "aegsbfn-stamping: task.model_file and task.gait_file choose the files, checked before the "
+    "run and hashed into the run identity",
+    "[stamping]") {
+  const fs::path models = freshDir("models"), a = freshDir("model-default"),
+                 b = freshDir("model-copy"), none = freshDir("model-none"),
+                 log = freshDir("model-log");
+  fs::create_directories(models);
+  const fs::path shipped = fs::path(AEGSBFN_MODEL_DIR) / "hoap1";
+  fs::copy_file(shipped / "hoap1.urdf", models / "robot.urdf");
+  fs::copy_file(shipped / "stamping_gait.csv", models / "gait.csv");
+  auto config = [&](const std::string& name, const std::string& model, const std::string& gait) {
+    std::ofstream(models / name) << "task:\n  model_file: " << model << "\n  gait_file: " << gait
+                                 << "\n";
+    return " --config " + (models / name).string();
+  };
+  const std::string copy =
+      config("copy.yaml", (models / "robot.urdf").string(), (models / "gait.csv").string());
+  REQUIRE(runLogged("--trials 1 --seed 2 --eval 0 --out " + a.string(), log) == 0);
+  REQUIRE(runLogged("--trials 1 --seed 2 --eval 0" + copy + " --out " + b.string(), log) == 0);
+  auto rows = [](const fs::path& file) {  // monitor.csv without the wall-clock column t
+    std::vector<std::string> out;
+    for (const std::string& l : lines(file)) {
+      if (l.empty() || l[0] == '#') continue;
+      auto c = cells(l);
+      c.erase(c.begin() + 2);
+      std::string kept;
+      for (const auto& x : c) kept += x + ",";
+      out.push_back(kept);
+    }
+    return out;
+  };
+  CHECK(rows(b / "monitor.csv") == rows(a / "monitor.csv"));
+  CHECK(lines(b / "trials.csv") == lines(a / "trials.csv"));
+  const std::string ida = fileText(a / "run-identity.txt"), idb = fileText(b / "run-identity.txt");
+  CHECK_THAT(ida, Catch::Contains("model_file[0] = " + (shipped / "hoap1.urdf").string()));
+  CHECK_THAT(ida, Catch::Contains("model_file[1] = " + (shipped / "stamping_gait.csv").string()));
+  CHECK_THAT(idb, Catch::Contains("model_file[0] = " + (models / "robot.urdf").string()));
+  CHECK_THAT(idb, Catch::Contains("model_file[1] = " + (models / "gait.csv").string()));
+
+  const std::string missing = (models / "missing.csv").string();
+  CHECK(runLogged("--trials 1" + config("missing.yaml", (models / "robot.urdf").string(), missing) +
+                      " --out " + none.string(),
+                  log) == 2);
+  CHECK_THAT(fileText(log), Catch::Contains("task.gait_file = " + missing +
+                                            ": cannot read the file: No such file or directory"));
+  CHECK(runLogged("--trials 1" + config("folder.yaml", models.string(), missing) + " --out " +
+                      none.string(),
+                  log) == 2);
+  CHECK_THAT(fileText(log),
+             Catch::Contains("task.model_file = " + models.string() + ": a folder, not a file"));
+  std::ofstream(models / "short.csv") << "t,waist_y\n0.00,0\n";
+  CHECK(runLogged("--trials 1" +
+                      config("short.yaml", (models / "robot.urdf").string(),
+                             (models / "short.csv").string()) +
+                      " --out " + none.string(),
+                  log) == 2);
+  CHECK_THAT(fileText(log), Catch::Contains("task.gait_file: readStampingGait: " +
+                                            (models / "short.csv").string()));
+  CHECK_FALSE(fs::exists(none));
+  for (const fs::path& p : {models, a, b, log}) fs::remove_all(p);
 }

@@ -47,6 +47,23 @@ int run(const std::string& args) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+/// Runs aegsbfn-standup (in `cwd` when given) with stdout and stderr into
+/// `log`; returns the exit status.
+int runLogged(const std::string& args, const fs::path& log, const fs::path& cwd = {}) {
+  const std::string cd = cwd.empty() ? "" : "cd " + cwd.string() + " && ";
+  const std::string cmd = cd + std::string(AEGSBFN_STANDUP_EXE) + " " + args +
+                          " --eval-perturbed 0 >" + log.string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string fileText(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 std::vector<std::string> rowsWithoutTime(const fs::path& file) {
   std::ifstream in(file);
   std::vector<std::string> rows;
@@ -978,4 +995,95 @@ TEST_CASE(
   CHECK(sf["best_eval_trial"].IsNull());
   fs::remove_all(e);
   fs::remove_all(f);
+}
+
+TEST_CASE(
+    "aegsbfn-standup: task.model_file and task.chair_file choose the model files, which are "
+    "checked before the run, resolved in config.yaml and hashed into the run identity",
+    "[standup][program]") {
+  const fs::path models = freshDir("models"), a = freshDir("model-default"),
+                 b = freshDir("model-copy"), c = freshDir("model-relative"),
+                 none = freshDir("model-none"), log = freshDir("model-log");
+  fs::create_directories(models);
+  const fs::path shipped = fs::path(AEGSBFN_MODEL_DIR) / "hoap1";
+  fs::copy_file(shipped / "hoap1.urdf", models / "robot.urdf");
+  fs::copy_file(shipped / "chair.urdf", models / "seat.urdf");
+  auto config = [&](const std::string& name, const std::string& model, const std::string& chair) {
+    std::ofstream(models / name) << "task:\n  model_file: " << model << "\n  chair_file: " << chair
+                                 << "\n";
+    return " --config " + (models / name).string();
+  };
+  const std::string copy =
+      config("copy.yaml", (models / "robot.urdf").string(), (models / "seat.urdf").string());
+  const std::string args = "--trials 3 --seed 5 --eval 0 --checkpoint-every 1";
+
+  // A copy of the shipped files, given by key, is the same run: the same rows.
+  REQUIRE(runLogged(args + " --out " + a.string(), log) == 0);
+  REQUIRE(runLogged(args + copy + " --out " + b.string(), log) == 0);
+  CHECK(rowsWithoutTime(b / "monitor.csv") == rowsWithoutTime(a / "monitor.csv"));
+  CHECK(lines(b / "trials.csv") == lines(a / "trials.csv"));
+  const YAML::Node ya = YAML::LoadFile((a / "config.yaml").string());
+  const YAML::Node yb = YAML::LoadFile((b / "config.yaml").string());
+  CHECK(ya["task"]["model_file"].as<std::string>() == (shipped / "hoap1.urdf").string());
+  CHECK(ya["task"]["chair_file"].as<std::string>() == (shipped / "chair.urdf").string());
+  CHECK(yb["task"]["model_file"].as<std::string>() == (models / "robot.urdf").string());
+  CHECK(yb["task"]["chair_file"].as<std::string>() == (models / "seat.urdf").string());
+  const std::string ida = fileText(a / "run-identity.txt"), idb = fileText(b / "run-identity.txt");
+  CHECK_THAT(idb,
+             Catch::Contains("model_file[0] = " + (models / "robot.urdf").string() + ", size "));
+  CHECK_THAT(idb,
+             Catch::Contains("model_file[1] = " + (models / "seat.urdf").string() + ", size "));
+  auto hashOf = [](const std::string& id, const std::string& entry) {
+    const auto at = id.find(entry + " = ");
+    const auto size = id.find(", size ", at);
+    return id.substr(size, id.find('\n', size) - size);
+  };
+  CHECK(hashOf(ida, "model_file[0]") == hashOf(idb, "model_file[0]"));  // the same content
+  CHECK(hashOf(ida, "model_file[1]") == hashOf(idb, "model_file[1]"));
+  CHECK(hashOf(ida, "model_file[0]") != hashOf(ida, "model_file[1]"));
+
+  // A relative path is taken from the working directory and written resolved.
+  REQUIRE(runLogged(
+              args + config("relative.yaml", "robot.urdf", "./seat.urdf") + " --out " + c.string(),
+              log, models) == 0);
+  const YAML::Node yc = YAML::LoadFile((c / "config.yaml").string());
+  CHECK(yc["task"]["model_file"].as<std::string>() == (models / "robot.urdf").string());
+  CHECK(yc["task"]["chair_file"].as<std::string>() == (models / "seat.urdf").string());
+  CHECK(rowsWithoutTime(c / "monitor.csv") == rowsWithoutTime(a / "monitor.csv"));
+
+  // A file that cannot be read: exit 2 naming the key and the path, no --out.
+  const std::string missing = (models / "missing.urdf").string();
+  CHECK(runLogged(args + config("missing.yaml", missing, (models / "seat.urdf").string()) +
+                      " --out " + none.string(),
+                  log) == 2);
+  CHECK_THAT(fileText(log), Catch::Contains("task.model_file = " + missing +
+                                            ": cannot read the file: No such file or directory"));
+  CHECK(run(args + " --config " + (models / "missing.yaml").string()) == 2);  // no --out
+  CHECK(runLogged(args + config("folder.yaml", (models / "robot.urdf").string(), models.string()) +
+                      " --out " + none.string(),
+                  log) == 2);
+  CHECK_THAT(fileText(log),
+             Catch::Contains("task.chair_file = " + models.string() + ": a folder, not a file"));
+  std::ofstream(models / "torn.urdf") << "<robot name=\"torn\"><link name=\"a\">";
+  CHECK(runLogged(args +
+                      config("torn.yaml", (models / "torn.urdf").string(),
+                             (models / "seat.urdf").string()) +
+                      " --out " + none.string(),
+                  log) == 2);
+  CHECK_THAT(fileText(log), Catch::Contains("task.model_file: " + (models / "torn.urdf").string()));
+  CHECK_FALSE(fs::exists(none));
+
+  // The same key, another content: --resume refuses, naming the file.
+  const std::vector<std::string> before = lines(b / "monitor.csv");
+  std::ofstream(models / "robot.urdf", std::ios::app) << "<!-- edited -->\n";
+  CHECK(runLogged("--resume " + (b / "checkpoints/checkpoint-0000000002.aegc").string() +
+                      " --trials 3 --eval 0 --out " + b.string(),
+                  log) == 2);
+  const std::string refusal = fileText(log);
+  CHECK_THAT(refusal, Catch::Contains("--resume refused"));
+  CHECK_THAT(refusal, Catch::Contains("model_file[0]: this invocation has " +
+                                      (models / "robot.urdf").string() + ", size "));
+  CHECK(refusal.find("model_file[1]") == std::string::npos);  // the chair is unchanged
+  CHECK(lines(b / "monitor.csv") == before);
+  for (const fs::path& p : {models, a, b, c, log}) fs::remove_all(p);
 }
