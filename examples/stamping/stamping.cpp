@@ -154,6 +154,7 @@ struct StampingSetup {
   std::optional<std::ofstream> trialsCsv;
   std::vector<double> times;  // time to fall of every trial of this process
   std::int64_t fullTrials = 0;
+  std::int64_t nonFiniteTrials = 0;  // trials ended by a non-finite action
 
   void declare(ParameterTable& t) {
     t.add("task.model_file", &task.modelFile,
@@ -282,6 +283,7 @@ struct StampingSetup {
             for (auto& c : cell) std::getline(row, c, ',');
             times.push_back(std::stod(cell[3]));
             if (cell[1] == "stamped") ++fullTrials;
+            if (cell[1] == "non_finite_action") ++nonFiniteTrials;
           }
           trialsCsv.emplace(file, std::ios::app);
         } else {
@@ -325,6 +327,7 @@ struct StampingSetup {
     const std::uint64_t trial = s.trial + 1;
     times.push_back(double(t.steps()) * task.dt);
     if (t.success()) ++fullTrials;
+    if (t.outcome() == aegsbfn::examples::StampingOutcome::NonFiniteAction) ++nonFiniteTrials;
     if (!out) return;
     if (trialsCsv) {
       *trialsCsv << trialRow(trial, t) << '\n' << std::flush;
@@ -349,6 +352,7 @@ struct StampingSetup {
     j.add("trial_seconds", double(t.maxSteps()) * task.dt)
         .add("mean_time_to_fall_last_100", last)
         .add("full_trials", static_cast<long long>(fullTrials))
+        .add("non_finite_action_trials", static_cast<long long>(nonFiniteTrials))
         .add("ik_solves", static_cast<unsigned long long>(ik.solves))
         .add("ik_not_converged", static_cast<unsigned long long>(ik.notConverged))
         .add("ik_singular", static_cast<unsigned long long>(ik.singular))

@@ -36,7 +36,9 @@
 // waist below minWaistHeight (0.15 m). Its direction: the larger of the two
 // tilts relative to its bound; roll > 0 is "right", pitch > 0 "forward".
 // Time limit: one step per template row (1790, 17.9 s) -> truncated; success() = the
-// trial reached it without a fall.
+// trial reached it without a fall. A non-finite action (NaN, +-inf) ends the
+// trial before it reaches the plant: terminal, fallReward, outcome
+// NonFiniteAction (a step in steps(); p, the IK and the plant untouched).
 //
 // Thread safety: one thread per object (the plant is not thread-safe).
 #pragma once
@@ -70,10 +72,11 @@ namespace aegsbfn::examples {
 
 /// How a stamping trial is going, or how it ended.
 enum class StampingOutcome {
-  Running,    ///< not ended yet
-  Fell,       ///< terminal (see the file comment)
-  Stamped,    ///< reached the end of the template without a fall
-  SimFailed,  ///< the plant failed to integrate a step (treated as a fall)
+  Running,          ///< not ended yet
+  Fell,             ///< terminal (see the file comment)
+  Stamped,          ///< reached the end of the template without a fall
+  SimFailed,        ///< the plant failed to integrate a step (treated as a fall)
+  NonFiniteAction,  ///< the action was a NaN or an infinity (not sent to the plant)
 };
 
 [[nodiscard]] constexpr const char* toString(StampingOutcome o) noexcept {
@@ -86,6 +89,8 @@ enum class StampingOutcome {
       return "stamped";
     case StampingOutcome::SimFailed:
       return "sim_failed";
+    case StampingOutcome::NonFiniteAction:
+      return "non_finite_action";
   }
   return "unknown";
 }
@@ -348,6 +353,15 @@ class StampingTask {
   Transition<State> step(const Action& action) {
     AEGSBFN_ASSERT(outcome_ == StampingOutcome::Running,
                    "StampingTask::step after the trial ended");
+    if (!std::isfinite(action[0])) {  // std::clamp would pass a NaN on to p and the IK
+      ++steps_;
+      outcome_ = StampingOutcome::NonFiniteAction;
+      Transition<State> tr;
+      tr.next = state_;
+      tr.reward = params_.fallReward;
+      tr.terminal = true;
+      return tr;
+    }
     double u = std::clamp(action[0], -params_.uMax, params_.uMax);
     if (u != action[0]) ++stats_.actionClips;
     const double p = std::clamp(p_ + u, -params_.pMax, params_.pMax);

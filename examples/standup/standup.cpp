@@ -45,8 +45,8 @@ constexpr const char* kTrialsHeader =
     "actor_weight_max";
 
 /// Keeps the header and the first `rows` data rows of a trials.csv (resume);
-/// a missing file becomes a header alone.
-void cutTrialsCsv(const std::filesystem::path& file, std::uint64_t rows) {
+/// a missing file becomes a header alone. Returns the kept lines.
+std::vector<std::string> cutTrialsCsv(const std::filesystem::path& file, std::uint64_t rows) {
   std::vector<std::string> kept;
   {
     std::ifstream in(file);
@@ -61,6 +61,7 @@ void cutTrialsCsv(const std::filesystem::path& file, std::uint64_t rows) {
   std::ofstream out(file, std::ios::trunc);
   for (const std::string& l : kept) out << l << '\n';
   if (!out) throw std::runtime_error("cannot write " + file.string());
+  return kept;
 }
 
 std::string trajectoryName(std::uint64_t trial) {
@@ -155,7 +156,9 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
         std::filesystem::create_directories(*out);
         const std::uint64_t done = a.counters().trials;  // > 0 after --resume
         if (done > 0) {
-          cutTrialsCsv(file, done);
+          const std::vector<std::string> kept = cutTrialsCsv(file, done);
+          for (std::size_t k = 1; k < kept.size(); ++k)  // the outcome is the second column
+            if (kept[k].rfind(std::to_string(k) + ",non_finite_action,", 0) == 0) ++nonFiniteTrials;
           trialsCsv.emplace(file, std::ios::app);
         } else {
           trialsCsv.emplace(file, std::ios::trunc);
@@ -202,6 +205,7 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
     const std::uint64_t trial = s.trial + 1;
     const bool first = s.success.value_or(false) && !firstSuccess;
     if (first) firstSuccess = trial;
+    if (t.trialClass() == StandUpClass::NonFiniteAction) ++nonFiniteTrials;
     if (out) {
       if (trialsCsv) {
         const auto w = a.actorNetwork().weightMatrix();
@@ -421,10 +425,13 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
     if (c.at("first_success_trial") > 0) firstSuccess = c.at("first_success_trial");
   }
   std::uint64_t clipsBefore = 0, clampsBefore = 0;
+  /// Learning trials ended by a non-finite action (after --resume: from the kept trials.csv).
+  std::uint64_t nonFiniteTrials = 0;
 
   void addSummary(JsonObject& j, const StandUpTask& t) const {
     j.add("action_clips", static_cast<unsigned long long>(clipsBefore + t.actionClips()))
         .add("target_clamps", static_cast<unsigned long long>(clampsBefore + t.targetClamps()))
+        .add("non_finite_action_trials", static_cast<unsigned long long>(nonFiniteTrials))
         .add("noise", noise.v1 > noise.v0 ? "low-pass Gaussian, value-scaled" : "low-pass Gaussian")
         .add("noise_trial_scale", settling ? settling->scale() : 1.0);
   }

@@ -22,6 +22,9 @@
 // Fall (terminal): a trunk, thigh or shank sphere touches the floor, or
 // y < lDown, or the trunk pitch leaves [-maxBackwardPitch, maxForwardPitch].
 // Time limit: trialSeconds (10 s) -> truncated (bootstraps).
+// A non-finite action (NaN, +-inf) ends the trial before it reaches the
+// plant: terminal, fallReward, outcome NonFiniteAction (a step of the trial
+// in steps(), the plant neither commanded nor stepped).
 // Success (success() after the trial): the trial ran to its time limit
 // without a fall, and at its end the feet are on the floor, nothing is on the
 // seat, |y - lStand| <= successTolerance (0.02 m), and the robot has stood on
@@ -31,7 +34,7 @@
 // Per-trial diagnostics (trialStats(), trialClass()): the highest chest, when
 // the seat was left, the time off the seat and on the feet alone, the trunk
 // pitch range, and an outcome class (stood / seated / up but not balanced /
-// fell backward / fell forward / simulation failure), so that progress shows
+// fell backward / fell forward / simulation failure / non-finite action), so that progress shows
 // between successes (aegsbfn-standup writes them to trials.csv).
 //
 // Thread safety: one thread per object (the plant is not thread-safe).
@@ -61,11 +64,12 @@ namespace aegsbfn::examples {
 
 /// How a stand-up trial is going, or how it ended.
 enum class StandUpOutcome {
-  Running,    ///< not ended yet
-  Fell,       ///< terminal: fell (see the file comment)
-  Stood,      ///< reached the time limit and success() holds
-  TimedOut,   ///< reached the time limit without success
-  SimFailed,  ///< the plant failed to integrate a step (treated as a fall)
+  Running,          ///< not ended yet
+  Fell,             ///< terminal: fell (see the file comment)
+  Stood,            ///< reached the time limit and success() holds
+  TimedOut,         ///< reached the time limit without success
+  SimFailed,        ///< the plant failed to integrate a step (treated as a fall)
+  NonFiniteAction,  ///< the action held a NaN or an infinity (not sent to the plant)
 };
 
 [[nodiscard]] constexpr const char* toString(StandUpOutcome o) noexcept {
@@ -80,19 +84,22 @@ enum class StandUpOutcome {
       return "timed out";
     case StandUpOutcome::SimFailed:
       return "simulation failure";
+    case StandUpOutcome::NonFiniteAction:
+      return "non-finite action";
   }
   return "unknown";
 }
 
 /// The outcome of a finished trial, finer than StandUpOutcome (trials.csv).
 enum class StandUpClass {
-  Running,       ///< not ended yet
-  Stood,         ///< success()
-  Seated,        ///< reached the time limit with something on the seat
-  Up,            ///< reached the time limit off the seat, but not a success
-  FellBackward,  ///< fell with the trunk pitched back (pitch < 0 at the fall)
-  FellForward,   ///< fell with the trunk pitched forward (pitch >= 0 at the fall)
-  SimFailed,     ///< the plant failed to integrate a step
+  Running,          ///< not ended yet
+  Stood,            ///< success()
+  Seated,           ///< reached the time limit with something on the seat
+  Up,               ///< reached the time limit off the seat, but not a success
+  FellBackward,     ///< fell with the trunk pitched back (pitch < 0 at the fall)
+  FellForward,      ///< fell with the trunk pitched forward (pitch >= 0 at the fall)
+  SimFailed,        ///< the plant failed to integrate a step
+  NonFiniteAction,  ///< the action held a NaN or an infinity (not sent to the plant)
 };
 
 [[nodiscard]] constexpr const char* toString(StandUpClass c) noexcept {
@@ -111,6 +118,8 @@ enum class StandUpClass {
       return "fell_forward";
     case StandUpClass::SimFailed:
       return "sim_failed";
+    case StandUpClass::NonFiniteAction:
+      return "non_finite_action";
   }
   return "unknown";
 }
@@ -367,6 +376,15 @@ class StandUpTask {
 
   Transition<State> step(const Action& action) {
     AEGSBFN_ASSERT(outcome_ == StandUpOutcome::Running, "StandUpTask::step after the trial ended");
+    if (!action.allFinite()) {  // std::clamp would pass a NaN on to the targets
+      ++steps_;
+      outcome_ = StandUpOutcome::NonFiniteAction;
+      Transition<State> tr;
+      tr.next = state_;
+      tr.reward = params_.fallReward;
+      tr.terminal = true;
+      return tr;
+    }
     Eigen::Vector3d u;
     for (Index j = 0; j < 3; ++j) {
       u[j] = std::clamp(action[j], -params_.uMax, params_.uMax);
@@ -482,6 +500,8 @@ class StandUpTask {
         return obs_.trunkPitch < 0.0 ? StandUpClass::FellBackward : StandUpClass::FellForward;
       case StandUpOutcome::SimFailed:
         return StandUpClass::SimFailed;
+      case StandUpOutcome::NonFiniteAction:
+        return StandUpClass::NonFiniteAction;
     }
     return StandUpClass::Running;
   }

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -249,6 +250,36 @@ TEST_CASE("StampingTask: start state, action clip and the reward of eq. 22", "[s
   CHECK(t.state()[0] < -0.05);
   CHECK(t.state()[2] < -0.05);  // left hip roll too
   CHECK(t.state()[4] > 0.05);   // right ankle roll = -hip roll
+}
+
+TEST_CASE("StampingTask: a non-finite action ends the trial before it reaches the plant",
+          "[stamping]") {
+  StampingTask t;
+  RandomStream rng(1);
+  for (const double bad :
+       {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+        -std::numeric_limits<double>::infinity()}) {
+    INFO(bad);
+    t.reset(rng);
+    for (int k = 0; k < 3; ++k) REQUIRE_FALSE(t.step(StampingTask::Action(0.001)).terminal);
+    const double p = t.p(), time = t.plant().time();
+    const StampingTask::State state = t.state();
+    const auto stats = t.trialStats();
+    const auto tr = t.step(StampingTask::Action(bad));
+    CHECK(tr.terminal);
+    CHECK(tr.reward == t.params().fallReward);
+    CHECK(tr.next == state);
+    CHECK(t.outcome() == StampingOutcome::NonFiniteAction);
+    CHECK(std::string(toString(t.outcome())) == "non_finite_action");
+    CHECK(t.direction() == FallDirection::None);
+    CHECK_FALSE(t.success());
+    CHECK(t.steps() == 4);
+    CHECK(t.p() == p);
+    CHECK(t.plant().time() == time);  // the plant was not stepped
+    CHECK(t.trialStats().actionClips == stats.actionClips);
+    CHECK(t.trialStats().pClamps == stats.pClamps);
+    CHECK(t.trialStats().ik.solves == stats.ik.solves);  // no IK solved for it
+  }
 }
 
 TEST_CASE("StampingTask: the scripted baseline stamps the full 17.9 s", "[stamping]") {

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -159,6 +160,48 @@ TEST_CASE("StandUpTask: actions are clipped to u_max and targets to the joint li
     task.step(StandUpTask::Action(-uMax, 0.0, 0.0));
   CHECK(task.targets()[0] == task.targetLower()[0]);
   CHECK(task.targetClamps() > clamps);
+}
+
+TEST_CASE("StandUpTask: a non-finite action ends the trial before it reaches the plant",
+          "[standup]") {
+  StandUpTask& task = seatedTask();
+  RandomStream rng(1);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const StandUpTask::Action& bad :
+       {StandUpTask::Action(0.01, nan, 0.0), StandUpTask::Action(inf, 0.0, 0.0),
+        StandUpTask::Action(0.0, 0.0, -inf), StandUpTask::Action(nan, nan, nan)}) {
+    INFO(bad.transpose());
+    task.reset(rng);
+    for (int k = 0; k < 5; ++k)
+      REQUIRE_FALSE(task.step(StandUpTask::Action(0.01, 0.0, 0.0)).terminal);
+    const Eigen::Vector3d targets = task.targets();
+    const StandUpTask::State state = task.state();
+    const double time = task.plant().time();
+    const std::uint64_t clips = task.actionClips(), clamps = task.targetClamps();
+    const double meanAbs = task.trialStats().meanAbsAction;
+    const auto tr = task.step(bad);
+    CHECK(tr.terminal);
+    CHECK_FALSE(tr.truncated);
+    CHECK(tr.reward == task.params().fallReward);
+    CHECK(tr.next == state);
+    CHECK(task.outcome() == StandUpOutcome::NonFiniteAction);
+    CHECK(task.trialClass() == StandUpClass::NonFiniteAction);
+    CHECK(std::string(toString(task.trialClass())) == "non_finite_action");
+    CHECK_FALSE(task.success());
+    CHECK(task.steps() == 6);
+    CHECK(task.targets() == targets);    // no target moved
+    CHECK(task.plant().time() == time);  // the plant was not stepped
+    CHECK(task.state() == state);
+    CHECK(task.actionClips() == clips);
+    CHECK(task.targetClamps() == clamps);
+    CHECK(task.trialStats().meanAbsAction == Approx(meanAbs * 5.0 / 6.0));  // a step of u = 0
+  }
+  // The next trial runs as any other.
+  task.reset(rng);
+  CHECK(task.outcome() == StandUpOutcome::Running);
+  CHECK_FALSE(task.step(StandUpTask::Action(0.01, 0.0, 0.0)).terminal);
+  CHECK(task.plant().time() > 0.0);
 }
 
 TEST_CASE("StandUpTask: reward values", "[standup]") {
