@@ -52,8 +52,8 @@ const Eigen::VectorXd paperShape =
 void BM_ActLearn_NoGrowth(benchmark::State& bench) {
   using Agent = ActorCritic<8, 3, NoGrowth, NoGrowth, WhiteGaussianNoise>;
   const auto shape = ShapeMatrix<8>::diagonal(paperShape);
-  Agent agent(ActorCriticParams{}, Agent::ActorNetwork(shape, 3), Agent::CriticNetwork(shape),
-              NoGrowth{}, NoGrowth{}, WhiteGaussianNoise{}, RandomStream(1));
+  Agent agent(ActorCriticParams{}, Agent::ActorNetwork(shape, 3), Agent::CriticNetwork(shape), {},
+              {}, {}, RandomStream(1));
   stepLoop(bench, agent);
 }
 
@@ -65,8 +65,8 @@ void BM_ActLearn_AeGsbfn(benchmark::State& bench) {
   AeGsbfnGrowth::Params gp;
   gp.allocation.aMin = 1e-300;  // never "far from every unit"
   gp.xiMax = 1e300;             // never eliminated
-  Agent agent(ActorCriticParams{}, Agent::ActorNetwork(shape, 3), Agent::CriticNetwork(shape),
-              AeGsbfnGrowth(gp), AeGsbfnGrowth(gp), LowPassNoise{}, RandomStream(1));
+  Agent agent(ActorCriticParams{}, Agent::ActorNetwork(shape, 3), Agent::CriticNetwork(shape), gp,
+              gp, {}, RandomStream(1));
   stepLoop(bench, agent);
 }
 

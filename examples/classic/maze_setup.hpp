@@ -46,16 +46,16 @@ struct MazeSetup {
   Maze::Params task;
   Noise::Params noise{.sigma = 1.0};
   AgentConfig agent = [] {
-    AgentConfig c;
-    c.gamma = 0.95;
-    c.alpha = 0.5;
-    c.beta = 0.3;
-    c.lambda = 0.6;
-    c.dt = 0.1;
-    c.uMax = {1.0};
+    AgentConfig c;  // lambda and the other AE values are the library's (the paper's)
+    c.learner.critic.gamma = 0.95;
+    c.learner.actor.alpha = 0.5;
+    c.learner.critic.beta = 0.3;
+    c.learner.dt = 0.1;
+    c.learner.actor.uMax = {1.0};
     c.actorShape = {1.0, 1.0};
     c.criticShape = {1.0, 1.0};
-    c.deltaMax = 0.1;  // see docs/classic.md: with 0.5 the networks hardly grow (1-10 units)
+    // see docs/classic.md: with 0.5 the networks hardly grow (1-10 units)
+    c.growth.allocation.deltaMax = 0.1;
     c.gridLower = {0.5, 0.5};
     c.gridUpper = {9.5, 9.5};
     c.gridCounts = {10.0, 10.0};
@@ -76,13 +76,14 @@ struct MazeSetup {
     t.add("task.dt", &task.dt, "s per step (must equal agent.dt)");
     t.add("noise.sigma", &noise.sigma, "white Gaussian exploration noise, pre-squash units");
   }
+  /// The maze; its step task.dt is a task key of its own, so it is checked
+  /// against the agent's control period here, before anything runs.
   [[nodiscard]] Maze makeTask() const {
-    if (task.dt != agent.dt)
+    if (task.dt != agent.learner.dt)
       throw std::invalid_argument("task.dt = " + std::to_string(task.dt) +
-                                  " differs from agent.dt = " + std::to_string(agent.dt));
+                                  " differs from agent.dt = " + std::to_string(agent.learner.dt));
     return Maze(task);
   }
-  [[nodiscard]] Noise makeNoise(double /*dt*/) const { return Noise(noise); }
 
   /// The box spanned by the walls (for the default walls, the cup
   /// [4.5, 6] x [3.5, 6.5] m): a failed trial that ends inside it ended in

@@ -35,20 +35,20 @@ struct MountainCarSetup {
       "is the target).";
 
   MountainCarContinuous::Params task;
-  Noise::Params noise{.sigma = 1.5, .tau = 20.0, .dt = 1.0};
+  Noise::Params noise{.sigma = 1.5, .tau = 20.0};  // tau in steps: the agent's dt is 1
   AgentConfig agent = [] {
     AgentConfig c;
-    c.gamma = 0.995;
-    c.alpha = 0.03;
-    c.beta = 0.1;
-    c.lambda = 0.95;
-    c.dt = 1.0;
-    c.uMax = {1.0};
+    c.learner.critic.gamma = 0.995;
+    c.learner.actor.alpha = 0.03;
+    c.learner.critic.beta = 0.1;
+    c.learner.critic.lambda = 0.95;
+    c.learner.dt = 1.0;
+    c.learner.actor.uMax = {1.0};
     c.actorShape = {1.0 / 0.15, 1.0 / 0.01};
     c.criticShape = {1.0 / 0.15, 1.0 / 0.01};
-    c.tAdd = 100.0;
-    c.xiMax = 6.0;  // see docs/classic.md: 5 eliminates the units of the rocking motion
-    c.tErase = 300.0;
+    c.growth.tAdd = 100.0;
+    c.growth.xiMax = 6.0;  // see docs/classic.md: 5 eliminates the units of the rocking motion
+    c.growth.tErase = 300.0;
     c.gridLower = {-1.2, -0.07};
     c.gridUpper = {0.6, 0.07};
     c.gridCounts = {13.0, 15.0};
@@ -70,16 +70,11 @@ struct MountainCarSetup {
     t.add("noise.tau", &noise.tau, "low-pass Gaussian noise: time constant, in steps");
   }
   [[nodiscard]] MountainCarContinuous makeTask() const {
-    if (agent.dt != 1.0)  // the task has no time unit: one step is 1
-      throw std::invalid_argument("agent.dt = " + std::to_string(agent.dt) +
+    if (agent.learner.dt != 1.0)  // the task has no time unit: one step is 1
+      throw std::invalid_argument("agent.dt = " + std::to_string(agent.learner.dt) +
                                   " differs from the task's step, 1 (one control step is the "
                                   "time unit of MountainCarContinuous-v0)");
     return MountainCarContinuous(task);
-  }
-  [[nodiscard]] Noise makeNoise(double dt) const {
-    Noise::Params p = noise;
-    p.dt = dt;
-    return Noise(p);
   }
 };
 

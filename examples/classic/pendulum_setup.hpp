@@ -36,22 +36,16 @@ struct PendulumSetup {
   Pendulum::Params task;
   Noise::Params noise{.sigma = 1.5};
   AgentConfig agent = [] {
-    AgentConfig c;
-    c.gamma = 0.95;
-    c.alpha = 0.05;
-    c.beta = 0.5;
-    c.lambda = 0.6;
-    c.actorLambda = 0.6;
-    c.dt = 0.05;
-    c.uMax = {2.0};
+    AgentConfig c;  // lambda and the AE values other than xi_max are the library's
+    c.learner.critic.gamma = 0.95;
+    c.learner.actor.alpha = 0.05;
+    c.learner.critic.beta = 0.5;
+    c.learner.actor.lambda = 0.6;
+    c.learner.dt = 0.05;
+    c.learner.actor.uMax = {2.0};
     c.actorShape = {2.0, 2.0, 0.5};
     c.criticShape = {3.0, 3.0, 0.75};
-    c.deltaMax = 0.5;
-    c.aMin = 0.4;
-    c.tAdd = 1.0;
-    c.eta = 0.9;
-    c.xiMax = 9.5;  // see docs/classic.md: 5 eliminates the units that hold the pendulum up
-    c.tErase = 3.0;
+    c.growth.xiMax = 9.5;  // see docs/classic.md: 5 eliminates the units that hold it up
     c.gridLower = {-1.0, -1.0, -8.0};
     c.gridUpper = {1.0, 1.0, 8.0};
     c.gridCounts = {7.0, 7.0, 9.0};
@@ -71,13 +65,12 @@ struct PendulumSetup {
     t.add("noise.sigma", &noise.sigma, "white Gaussian exploration noise, pre-squash units");
   }
   [[nodiscard]] Pendulum makeTask() const {
-    if (agent.dt != task.dt)
-      throw std::invalid_argument("agent.dt = " + std::to_string(agent.dt) +
+    if (agent.learner.dt != task.dt)
+      throw std::invalid_argument("agent.dt = " + std::to_string(agent.learner.dt) +
                                   " differs from the task's step, " + std::to_string(task.dt) +
                                   " s (Pendulum-v1's dt)");
     return Pendulum(task);
   }
-  [[nodiscard]] Noise makeNoise(double /*dt*/) const { return Noise(noise); }
 };
 
 }  // namespace aegsbfn::examples

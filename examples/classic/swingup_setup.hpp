@@ -35,16 +35,15 @@ struct SwingUpSetup {
   SwingUp::Params task;
   Noise::Params noise{.sigma0 = 1.0, .v0 = -25.0, .v1 = 25.0};
   AgentConfig agent = [] {
-    AgentConfig c;
-    c.gamma = 0.98;
-    c.alpha = 0.5;
-    c.beta = 0.5;
-    c.lambda = 0.6;
-    c.dt = 0.02;
-    c.uMax = {5.0};
+    AgentConfig c;  // lambda and the AE values other than xi_max are the library's
+    c.learner.critic.gamma = 0.98;
+    c.learner.actor.alpha = 0.5;
+    c.learner.critic.beta = 0.5;
+    c.learner.dt = 0.02;
+    c.learner.actor.uMax = {5.0};
     c.actorShape = {2.0, 1.0};
     c.criticShape = {2.0, 1.0};
-    c.xiMax = 9.5;  // see docs/classic.md: 5 eliminates the units that hold the pendulum up
+    c.growth.xiMax = 9.5;  // see docs/classic.md: 5 eliminates the units that hold it up
     c.gridLower = {-3.14159265358979, -8.0};
     c.gridUpper = {3.14159265358979, 8.0};
     c.gridCounts = {15.0, 15.0};
@@ -69,13 +68,14 @@ struct SwingUpSetup {
     t.add("noise.v0", &noise.v0, "value-scaled noise: sigma0 at or below this value");
     t.add("noise.v1", &noise.v1, "value-scaled noise: no noise at or above this value");
   }
+  /// The task; its step task.dt is a task key of its own, so it is checked
+  /// against the agent's control period here, before anything runs.
   [[nodiscard]] SwingUp makeTask() const {
-    if (task.dt != agent.dt)
+    if (task.dt != agent.learner.dt)
       throw std::invalid_argument("task.dt = " + std::to_string(task.dt) +
-                                  " differs from agent.dt = " + std::to_string(agent.dt));
+                                  " differs from agent.dt = " + std::to_string(agent.learner.dt));
     return SwingUp(task);
   }
-  [[nodiscard]] Noise makeNoise(double /*dt*/) const { return Noise(noise); }
 };
 
 }  // namespace aegsbfn::examples

@@ -10,9 +10,11 @@
 //     static constexpr const char* program = "aegsbfn-x", *summary = "...";
 //     AgentConfig agent;                       // defaults for this task
 //     RunConfig run;                           // default trials, eval episodes
+//     aegsbfn::PolicyParams<Noise> noise;      // the noise's parameters (the agent
+//                                              // builds it with agent.dt)
+//     void checkNoise() const;                 // optional: more noise.* checks
 //     void declare(ParameterTable&);           // its task.* and noise.* keys
 //     TaskType makeTask() const;               // validates the task params
-//     Noise makeNoise(double dt) const;        // validates the noise params
 //     // optional hooks, used when present:
 //     void addFlags(CLI::App&);                // extra flags (e.g. --replay)
 //     std::optional<int> beforeTraining(Agent&, TaskType&,
@@ -126,67 +128,52 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// The learner's parameters, as the config's agent.* keys.
+/// The learner's parameters, as the config's agent.* keys: the library's own
+/// parameter structs (each default is theirs), every key bound to a member.
+/// agent.dt is the one control period of the agent, its growth and its noise
+/// (the agent hands it to them); agent.u_max is the one action bound (a task
+/// that also bounds its input takes it from here).
 struct AgentConfig {
-  double gamma = 0.9;   ///< discount per step (eq. 2)
-  double alpha = 0.1;   ///< actor rate (eq. 4)
-  double beta = 0.02;   ///< critic rate (eq. 5)
-  double lambda = 0.6;  ///< trace decay (eq. 6)
-  /// Opt-in actor eligibility trace, decay gamma * actorLambda per step, in
-  /// [0, 1]; 0: none, eq. 4 as the paper has it (ActorCriticParams::actorLambda).
-  double actorLambda = 0.0;
-  double dt = 0.01;                      ///< control period, s (eq. 7); the task's step
-  std::vector<double> uMax{1.0};         ///< action bound per dimension (eq. 1)
+  ActorCriticParams learner;             ///< eqs. 1-7: critic, actor, dt
+  AeGsbfnGrowth::Params growth;          ///< eqs. 10-13 (--growth a: the allocation only)
   std::vector<double> actorShape{1.0};   ///< diagonal of the actor's M (eq. 9)
   std::vector<double> criticShape{1.0};  ///< diagonal of the critic's M (eq. 9)
-  double deltaMax = 0.5;                 ///< eq. 10
-  double aMin = 0.4;                     ///< eq. 10
-  double tAdd = 1.0;                     ///< eq. 11, s
-  double eta = 0.9;                      ///< eq. 13
-  double xiMax = 5.0;                    ///< eq. 12
-  double tErase = 3.0;                   ///< eq. 12, s
-  std::int64_t maxUnits = 5000;
-  std::vector<double> gridLower{0.0};  ///< --growth none: fixed grid of units
+  std::int64_t maxUnits = 5000;          ///< cap on the units of each network
+  std::vector<double> gridLower{0.0};    ///< --growth none: fixed grid of units
   std::vector<double> gridUpper{1.0};
   std::vector<double> gridCounts{5.0};
 
   void declare(ParameterTable& t) {
-    t.add("agent.gamma", &gamma, "discount factor per control step (eq. 2)");
-    t.add("agent.alpha", &alpha, "actor learning rate (eq. 4)");
-    t.add("agent.beta", &beta, "critic learning rate (eq. 5)");
-    t.add("agent.lambda", &lambda, "eligibility-trace decay (eq. 6)");
-    t.add("agent.actor_lambda", &actorLambda,
+    TdLambdaParams& critic = learner.critic;
+    GullapalliParams& actor = learner.actor;
+    t.add("agent.gamma", &critic.gamma, "discount factor per control step (eq. 2)");
+    t.add("agent.alpha", &actor.alpha, "actor learning rate (eq. 4)");
+    t.add("agent.beta", &critic.beta, "critic learning rate (eq. 5)");
+    t.add("agent.lambda", &critic.lambda, "eligibility-trace decay (eq. 6)");
+    t.add("agent.actor_lambda", &actor.lambda,
           "actor eligibility trace: decay gamma * actor_lambda per step (0: none, the paper's "
           "eq. 4; not in the paper)");
-    t.add("agent.dt", &dt, "control period in s; must equal the task's step (eq. 7)");
-    t.add("agent.u_max", &uMax, "action bound u_max per action dimension, or one for all (eq. 1)");
+    t.add("agent.dt", &learner.dt,
+          "control period in s (eq. 7), of the agent, its growth and its noise");
+    t.add("agent.u_max", &actor.uMax,
+          "action bound u_max per action dimension, or one for all (eq. 1)");
     t.add("agent.actor_shape", &actorShape, "diagonal of the actor's shape matrix M (eq. 9)");
     t.add("agent.critic_shape", &criticShape, "diagonal of the critic's shape matrix M (eq. 9)");
-    t.add("agent.delta_max", &deltaMax, "allocation: |h(t)| threshold delta_max (eq. 10)");
-    t.add("agent.a_min", &aMin, "allocation: activation threshold a_min (eq. 10)");
-    t.add("agent.t_add", &tAdd, "AE: no allocation for T_add s after an elimination (eq. 11)");
-    t.add("agent.eta", &eta, "AE: decay eta of the activation trace xi (eq. 13)");
-    t.add("agent.xi_max", &xiMax, "AE: activation-trace threshold xi_max (eq. 12)");
-    t.add("agent.t_erase", &tErase,
+    t.add("agent.delta_max", &growth.allocation.deltaMax,
+          "allocation: |h(t)| threshold delta_max (eq. 10)");
+    t.add("agent.a_min", &growth.allocation.aMin,
+          "allocation: activation threshold a_min (eq. 10)");
+    t.add("agent.t_add", &growth.tAdd,
+          "AE: no allocation for T_add s after an elimination (eq. 11)");
+    t.add("agent.eta", &growth.eta, "AE: decay eta of the activation trace xi (eq. 13)");
+    t.add("agent.xi_max", &growth.xiMax, "AE: activation-trace threshold xi_max (eq. 12)");
+    t.add("agent.t_erase", &growth.tErase,
           "AE: minimum unit age T_erase in s before elimination (eq. 12)");
     t.add("agent.max_units", &maxUnits, "cap on the units of each network");
     t.add("agent.grid_lower", &gridLower, "--growth none: lower corner of the fixed grid of units");
     t.add("agent.grid_upper", &gridUpper, "--growth none: upper corner of the fixed grid of units");
     t.add("agent.grid_counts", &gridCounts, "--growth none: grid points per state dimension");
   }
-
-  [[nodiscard]] ActorCriticParams learnerParams() const {
-    ActorCriticParams p;
-    p.gamma = gamma;
-    p.alpha = alpha;
-    p.beta = beta;
-    p.lambda = lambda;
-    p.actorLambda = actorLambda;
-    p.dt = dt;
-    p.uMax = uMax;
-    return p;
-  }
-  [[nodiscard]] AllocationCriterion allocation() const { return {deltaMax, aMin}; }
 };
 
 /// The run's settings, as the config's run.* keys (and the flags).
@@ -228,24 +215,15 @@ Net makeNetwork(const std::vector<double>& shape, const AgentConfig& c, const ch
   }
 }
 
+/// The parameters of growth policy Growth from agent.*.
 template <class Growth>
-Growth makeGrowth(const AgentConfig& c) {
-  if constexpr (std::is_same_v<Growth, AeGsbfnGrowth>) {
-    AeGsbfnGrowth::Params p;
-    p.allocation = c.allocation();
-    p.tAdd = c.tAdd;
-    p.eta = c.eta;
-    p.xiMax = c.xiMax;
-    p.tErase = c.tErase;
-    p.dt = c.dt;
-    return AeGsbfnGrowth(p);
-  } else if constexpr (std::is_same_v<Growth, AGsbfnGrowth>) {
-    AGsbfnGrowth::Params p;
-    p.allocation = c.allocation();
-    return AGsbfnGrowth(p);
-  } else {
-    return Growth{};
-  }
+PolicyParams<Growth> growthParams(const AgentConfig& c) {
+  if constexpr (std::is_same_v<Growth, AeGsbfnGrowth>)
+    return c.growth;
+  else if constexpr (std::is_same_v<Growth, AGsbfnGrowth>)
+    return AGsbfnGrowth::Params{c.growth.allocation};
+  else
+    return {};
 }
 
 template <class Net>
@@ -272,8 +250,9 @@ void placeFixedGrid(Net& net, const AgentConfig& c) {
 template <class Setup, class AG, class CG>
 AgentFor<Setup, AG, CG> makeAgent(const Setup& setup, const AgentConfig& c, std::uint64_t seed) {
   using Agent = AgentFor<Setup, AG, CG>;
-  if (!(c.actorLambda >= 0.0 && c.actorLambda <= 1.0))  // named here: the learner says actorLambda
-    throw UsageError("agent.actor_lambda must be in [0, 1], got " + std::to_string(c.actorLambda));
+  if (!(c.learner.actor.lambda >= 0.0 && c.learner.actor.lambda <= 1.0))  // named by its key
+    throw UsageError("agent.actor_lambda must be in [0, 1], got " +
+                     std::to_string(c.learner.actor.lambda));
   auto actorNet = detail::makeNetwork<typename Agent::ActorNetwork>(c.actorShape, c, "actor");
   auto criticNet = detail::makeNetwork<typename Agent::CriticNetwork>(c.criticShape, c, "critic");
   if constexpr (std::is_same_v<AG, NoGrowth>) {
@@ -281,9 +260,9 @@ AgentFor<Setup, AG, CG> makeAgent(const Setup& setup, const AgentConfig& c, std:
     detail::placeFixedGrid(criticNet, c);
   }
   try {
-    return Agent(c.learnerParams(), std::move(actorNet), std::move(criticNet),
-                 detail::makeGrowth<AG>(c), detail::makeGrowth<CG>(c), setup.makeNoise(c.dt),
-                 RandomStream(seed));
+    if constexpr (requires { setup.checkNoise(); }) setup.checkNoise();
+    return Agent(c.learner, std::move(actorNet), std::move(criticNet), detail::growthParams<AG>(c),
+                 detail::growthParams<CG>(c), setup.noise, RandomStream(seed));
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("agent/noise parameters: ") + e.what());
   }
@@ -362,23 +341,20 @@ inline void checkTrialLength(const ParameterTable& table, double agentDt) {
 
 namespace detail {
 
-template <class Setup, class AG, class CG>
-int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
-            const std::optional<std::string>& outDir, bool progress, const CheckpointConfig& ckpt) {
-  using Agent = AgentFor<Setup, AG, CG>;
-  // Validation: everything is built and checked before anything is written.
-  checkTrialLength(table, setup.agent.dt);
-  std::optional<StartupNote> note(std::in_place, Setup::program, "building the task (task.*)");
-  typename Setup::TaskType task = [&] {
-    try {
-      return setup.makeTask();
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(std::string("task parameters: ") + e.what());
-    }
-  }();
-  note.emplace(Setup::program, "building the agent (agent.*, noise.*)");
-  Agent agent = makeAgent<Setup, AG, CG>(setup, setup.agent, run.seed);
-  note.reset();
+/// The task, from the Setup's task.* parameters (a bad one is a UsageError).
+template <class Setup>
+typename Setup::TaskType buildTask(Setup& setup) {
+  StartupNote note(Setup::program, "building the task (task.*)");
+  try {
+    return setup.makeTask();
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("task parameters: ") + e.what());
+  }
+}
+
+/// Refuses run.* and flag values that no run can have.
+inline void checkRunSettings(const RunConfig& run, const std::optional<std::string>& outDir,
+                             const CheckpointConfig& ckpt) {
   if (run.trials < 0)
     throw UsageError("run.trials must be >= 0, got " + std::to_string(run.trials));
   if (run.evalEpisodes < 0)
@@ -390,146 +366,311 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
   if (ckpt.extendTrials && !ckpt.resume)
     throw UsageError(
         "--extend-trials needs --resume (it changes run.trials of a run it continues)");
+}
 
-  const std::string taskName = [&] {
-    if constexpr (requires { task.name(); })
-      return std::string(task.name());
-    else
-      return std::string(Setup::program);
-  }();
+/// The task's name (its name() when it has one, else the program's).
+template <class Setup>
+std::string taskNameOf(typename Setup::TaskType& task) {
+  if constexpr (requires { task.name(); })
+    return std::string(task.name());
+  else
+    return std::string(Setup::program);
+}
+
+/// The run identity: the config, the model files, --eval-every and the
+/// Setup's own flags that shape the outputs.
+template <class Setup>
+RunIdentity programIdentity(Setup& setup, const ParameterTable& table, const std::string& taskName,
+                            const CheckpointConfig& ckpt) {
   std::vector<std::string> modelFiles;
   if constexpr (requires { setup.modelFiles(); }) modelFiles = setup.modelFiles();
-  const RunIdentity identity = [&] {
+  try {
+    RunIdentity id = makeRunIdentity(Setup::program, taskName, table, modelFiles);
+    // A flag rather than a config key, but it shapes evaluations.csv and
+    // the best checkpoint: a resume must keep it.
+    id.entries.emplace_back("eval_every", std::to_string(ckpt.evalEvery));
+    return id;
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
+}
+
+/// The Setup's summary counters so far (kept in checkpoints).
+template <class Setup>
+std::vector<std::pair<std::string, std::uint64_t>> runCountersOf(Setup& setup,
+                                                                 typename Setup::TaskType& task) {
+  std::vector<std::pair<std::string, std::uint64_t>> c;
+  if constexpr (requires { setup.addRunCounters(c, task); }) setup.addRunCounters(c, task);
+  return c;
+}
+
+/// Checks the --out folder (created if missing), locks it into `lock` and
+/// makes sure files can be created in it; a new run needs a folder without
+/// a run, a resume one with a run. Returns the folder.
+inline std::filesystem::path openRunFolder(const std::string& outDir, const CheckpointConfig& ckpt,
+                                           std::optional<RunFolderLock>& lock) {
+  if (outDir.empty()) throw UsageError("--out: the folder name is empty");
+  const std::filesystem::path out = outDir;
+  std::error_code ec;
+  const bool exists = std::filesystem::exists(out, ec);
+  if (ec) throw UsageError("--out " + out.string() + ": " + ec.message());
+  if (exists && !std::filesystem::is_directory(out, ec))
+    throw UsageError("--out " + out.string() + " exists and is not a folder");
+  if (!exists && ckpt.resume)
+    throw UsageError("--resume: --out " + out.string() + " does not exist");
+  if (!exists && !std::filesystem::create_directories(out, ec) && ec)
+    throw UsageError("--out " + out.string() + ": cannot create the folder: " + ec.message());
+  try {
+    lock.emplace(out);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(std::string("--out ") + e.what());
+  }
+  if (::access(out.c_str(), W_OK) != 0)
+    throw UsageError("--out " + out.string() + ": the folder is not writable");
+  // access() says yes to root where no file can be made (/proc, a
+  // read-only mount): create and remove a probe file.
+  {
+    const std::filesystem::path probe =
+        out / (".aegsbfn-write-probe-" + std::to_string(::getpid()));
+    std::FILE* f = std::fopen(probe.c_str(), "wb");
+    if (f == nullptr)
+      throw UsageError("--out " + out.string() +
+                       ": cannot create files in the folder: " + std::strerror(errno));
+    std::fclose(f);
+    std::filesystem::remove(probe, ec);
+  }
+  if (ckpt.resume) {
+    for (const char* f : {"monitor.csv", "config.yaml", kRunIdentityFile})
+      if (!std::filesystem::exists(out / f, ec))
+        throw UsageError("--resume: --out " + out.string() + " holds no " + f +
+                         " (not a run folder of this version)");
+  } else {
+    for (const char* f : {"monitor.csv", "summary.json", "config.yaml", kRunIdentityFile})
+      if (std::filesystem::exists(out / f, ec))
+        throw UsageError("--out " + out.string() + " already holds a run (" + f +
+                         "); choose a new folder");
+  }
+  return out;
+}
+
+/// --resume: loads the checkpoint into the agent and refuses it (naming
+/// every difference) unless the checkpoint, the folder `out` and this
+/// invocation are one run; then restores the Setup's summary counters.
+template <class Setup, class Agent>
+void resumeRun(Setup& setup, Agent& agent, typename Setup::TaskType& task,
+               const std::filesystem::path& out, const RunIdentity& identity, const RunConfig& run,
+               const CheckpointConfig& ckpt) {
+  std::optional<StartupNote> note(std::in_place, Setup::program,
+                                  "reading the checkpoint " + *ckpt.resume);
+  CheckpointRunInfo info;
+  try {
+    const std::vector<std::uint8_t> bytes = io::readFileBytes(*ckpt.resume);
+    io::decodeAgentCheckpoint(bytes, *ckpt.resume, agent);
+    info = readCheckpointRunInfo(bytes, *ckpt.resume);
+  } catch (const std::exception& e) {
+    throw UsageError("--resume " + *ckpt.resume + ": " + e.what());
+  }
+  note.reset();
+  const std::filesystem::path idFile = out / kRunIdentityFile;
+  const RunIdentity folder = [&] {
     try {
-      RunIdentity id = makeRunIdentity(Setup::program, taskName, table, modelFiles);
-      // A flag rather than a config key, but it shapes evaluations.csv and
-      // the best checkpoint: a resume must keep it.
-      id.entries.emplace_back("eval_every", std::to_string(ckpt.evalEvery));
-      return id;
+      return readRunIdentity(idFile);
     } catch (const std::runtime_error& e) {
-      throw UsageError(e.what());
+      throw UsageError(std::string("--resume: ") + e.what());
     }
   }();
-  auto runCounters = [&] {
-    std::vector<std::pair<std::string, std::uint64_t>> c;
-    if constexpr (requires { setup.addRunCounters(c, task); }) setup.addRunCounters(c, task);
-    return c;
+  if (info.identity.entries.empty())
+    throw UsageError("--resume " + *ckpt.resume +
+                     ": the checkpoint holds no run identity, so it cannot be matched to " +
+                     idFile.string());
+  std::string problems;
+  auto report = [&](const std::vector<std::string>& lines, const std::string& what) {
+    if (lines.empty()) return;
+    problems += "\n" + what + ":";
+    for (const auto& l : lines) problems += "\n" + l;
   };
+  report(identityDifferences(info.identity, "the checkpoint", folder, idFile.string()),
+         "--resume " + *ckpt.resume + " is a checkpoint of another run than " + out.string());
+  report(identityDifferences(identity, "this invocation", folder, idFile.string()),
+         "this invocation's parameters differ from the run in " + out.string() +
+             " (--resume without --config reads " + (out / "config.yaml").string() + ")");
+  const std::uint64_t done = agent.counters().trials;
+  if (std::uint64_t(run.trials) < done)
+    problems += "\nrun.trials (--trials) = " + std::to_string(run.trials) +
+                " is below the checkpoint's trial " + std::to_string(done) +
+                "; a resume cannot undo trials";
+  else if (identity.value(kTrialsKey) != folder.value(kTrialsKey) && !ckpt.extendTrials)
+    problems += "\nrun.trials (--trials) = " + std::to_string(run.trials) + ", the run in " +
+                out.string() + " has " + folder.value(kTrialsKey).value_or("nothing") +
+                "; pass --extend-trials to change the length of the run";
+  for (const auto& [name, value] : runCountersOf(setup, task))
+    if (!info.counters.contains(name))
+      problems += "\nthe checkpoint holds no counter." + name + " for summary.json";
+  std::optional<io::MonitorLog> keptLog;
+  try {
+    keptLog = io::readMonitor(out / "monitor.csv", io::MonitorTail::DropTorn);
+  } catch (const std::runtime_error& e) {
+    problems += std::string("\n") + e.what();
+  }
+  if (keptLog) {
+    std::erase_if(keptLog->rows, [&](const io::MonitorRow& r) { return r.trial > done; });
+    bool inOrder = keptLog->rows.size() == done;
+    for (std::size_t k = 0; inOrder && k < keptLog->rows.size(); ++k)
+      inOrder = keptLog->rows[k].trial == k + 1;
+    if (!inOrder)
+      problems += "\n" + (out / "monitor.csv").string() + " holds " +
+                  std::to_string(keptLog->rows.size()) + " rows up to trial " +
+                  std::to_string(done) + ", expected trials 1 to " + std::to_string(done);
+  }
+  if (!problems.empty()) throw UsageError("--resume refused (nothing changed):" + problems);
+  if constexpr (requires { setup.restoreRunCounters(info.counters); })
+    setup.restoreRunCounters(info.counters);
+}
+
+/// The successes of the run's trials (for the summary).
+struct SuccessTally {
+  std::vector<bool> history;  ///< success of every trial of the run
+  std::optional<std::uint64_t> first;
+  std::int64_t successes = 0;
+
+  /// @param trial the trial's number, from 1.
+  void add(bool ok, std::uint64_t trial) {
+    history.push_back(ok);
+    if (!ok) return;
+    ++successes;
+    if (!first) first = trial;
+  }
+};
+
+/// evaluations.csv (--eval-every; kEvaluationsHeader) and the best evaluation so far.
+struct EvaluationLog {
+  std::string text = std::string(kEvaluationsHeader) + "\n";
+  double bestRate = -1.0;
+  double bestReturn = -std::numeric_limits<double>::infinity();
+  std::optional<std::uint64_t> bestTrial;
+  std::int64_t count = 0;
+
+  /// The rows of an earlier log up to trial `done` (a resume).
+  void keepRows(const std::filesystem::path& file, std::uint64_t done) {
+    std::ifstream lines(file);
+    std::string line;
+    std::getline(lines, line);  // the header
+    while (std::getline(lines, line)) {
+      std::vector<std::string> f;
+      std::istringstream cells(line);
+      for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
+      if (f.size() != 8 || std::stoull(f[1]) > done) continue;
+      text += line + "\n";
+      ++count;
+      if (f[7] == "1") {
+        bestRate = std::stod(f[5]);
+        bestReturn = std::stod(f[2]);
+        bestTrial = std::stoull(f[1]);
+      }
+    }
+  }
+
+  /// Adds the evaluation after `trial` (`steps` learning steps); returns
+  /// whether it is the best so far.
+  bool add(const EvalResult& e, std::uint64_t steps, std::uint64_t trial) {
+    const bool best = betterEvaluation(e.successRate(), e.meanReturn, bestRate, bestReturn);
+    if (best) {
+      bestRate = e.successRate();
+      bestReturn = e.meanReturn;
+      bestTrial = trial;
+    }
+    ++count;
+    text += std::to_string(steps) + "," + std::to_string(trial) + "," +
+            io::formatNumber(e.meanReturn) + "," + io::formatNumber(e.stdReturn) + "," +
+            io::formatNumber(e.meanLength) + "," + io::formatNumber(e.successRate()) + "," +
+            std::to_string(e.episodes) + "," + (best ? "1" : "0") + "\n";
+    return best;
+  }
+};
+
+/// The monitor.csv row of a trial.
+inline io::MonitorRow monitorRow(const TrialStats& s, bool ok, double t) {
+  io::MonitorRow row;
+  row.r = s.trialReturn;
+  row.l = s.length;
+  row.t = t;
+  row.trial = s.trial + 1;
+  row.success = ok;
+  row.actorUnits = s.actorUnits;
+  row.criticUnits = s.criticUnits;
+  row.allocations = s.allocations;
+  row.eliminations = s.eliminations;
+  return row;
+}
+
+/// summary.json's fields (see the file comment), the Setup's own added.
+template <class Setup, class Agent>
+JsonObject runSummary(Setup& setup, Agent& agent, typename Setup::TaskType& task,
+                      const std::string& taskName, const RunConfig& run, const SuccessTally& tally,
+                      const EvaluationLog& evaluations, const EvalResult& eval, double wall) {
+  JsonObject summary;
+  summary.add("program", Setup::program)
+      .add("task", taskName)
+      .add("growth", run.growth)
+      .add("seed", static_cast<unsigned long long>(run.seed))
+      .add("trials", static_cast<long long>(agent.counters().trials))
+      .add("steps", static_cast<unsigned long long>(agent.counters().steps))
+      .add("first_success_trial",
+           tally.first ? std::optional<unsigned long long>(*tally.first) : std::nullopt)
+      .add("successes", static_cast<long long>(tally.successes))
+      .add("success_rate_last_100", successRateOfLast(tally.history, 100))
+      .add("eval_episodes", static_cast<long long>(eval.episodes))
+      .add("eval_mean_return", eval.meanReturn)
+      .add("eval_std_return", eval.stdReturn)
+      .add("eval_successes", static_cast<long long>(eval.successes))
+      .add("eval_success_rate", eval.successRate())
+      .add("eval_mean_length", eval.meanLength)
+      .add("evaluations", static_cast<long long>(evaluations.count))
+      .add("best_eval_trial", evaluations.bestTrial
+                                  ? std::optional<unsigned long long>(*evaluations.bestTrial)
+                                  : std::nullopt)
+      .add("best_eval_success_rate", evaluations.bestTrial ? evaluations.bestRate : std::nan(""))
+      .add("actor_units", static_cast<long long>(agent.actorNetwork().units()))
+      .add("critic_units", static_cast<long long>(agent.criticNetwork().units()))
+      .add("actor_allocations",
+           static_cast<unsigned long long>(agent.actorGrowth().counters().allocations))
+      .add("actor_eliminations",
+           static_cast<unsigned long long>(agent.actorGrowth().counters().eliminations))
+      .add("critic_allocations",
+           static_cast<unsigned long long>(agent.criticGrowth().counters().allocations))
+      .add("critic_eliminations",
+           static_cast<unsigned long long>(agent.criticGrowth().counters().eliminations))
+      .add("skipped_updates", static_cast<unsigned long long>(agent.counters().skippedUpdates))
+      .add("wall_seconds", wall);
+  if constexpr (requires { setup.addSummary(summary, task); }) setup.addSummary(summary, task);
+  if constexpr (requires { setup.addEvaluation(summary, agent); })
+    setup.addEvaluation(summary, agent);  // e.g. perturbed-start evaluation
+  return summary;
+}
+
+/// One run with growth policies AG (actor) and CG (critic): validation,
+/// the run folder, an optional resume, training with its per-trial outputs,
+/// the final evaluation and the summary.
+template <class Setup, class AG, class CG>
+int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
+            const std::optional<std::string>& outDir, bool progress, const CheckpointConfig& ckpt) {
+  using Agent = AgentFor<Setup, AG, CG>;
+  // Validation: everything is built and checked before anything is written.
+  checkTrialLength(table, setup.agent.learner.dt);
+  typename Setup::TaskType task = buildTask(setup);
+  std::optional<StartupNote> note(std::in_place, Setup::program,
+                                  "building the agent (agent.*, noise.*)");
+  Agent agent = makeAgent<Setup, AG, CG>(setup, setup.agent, run.seed);
+  note.reset();
+  checkRunSettings(run, outDir, ckpt);
+  const std::string taskName = taskNameOf<Setup>(task);
+  const RunIdentity identity = programIdentity(setup, table, taskName, ckpt);
 
   // The run folder: checked and locked before anything is written into it.
   std::filesystem::path out;
   std::optional<RunFolderLock> lock;
-  if (outDir) {
-    if (outDir->empty()) throw UsageError("--out: the folder name is empty");
-    out = *outDir;
-    std::error_code ec;
-    const bool exists = std::filesystem::exists(out, ec);
-    if (ec) throw UsageError("--out " + out.string() + ": " + ec.message());
-    if (exists && !std::filesystem::is_directory(out, ec))
-      throw UsageError("--out " + out.string() + " exists and is not a folder");
-    if (!exists && ckpt.resume)
-      throw UsageError("--resume: --out " + out.string() + " does not exist");
-    if (!exists && !std::filesystem::create_directories(out, ec) && ec)
-      throw UsageError("--out " + out.string() + ": cannot create the folder: " + ec.message());
-    try {
-      lock.emplace(out);
-    } catch (const std::runtime_error& e) {
-      throw UsageError(std::string("--out ") + e.what());
-    }
-    if (::access(out.c_str(), W_OK) != 0)
-      throw UsageError("--out " + out.string() + ": the folder is not writable");
-    // access() says yes to root where no file can be made (/proc, a
-    // read-only mount): create and remove a probe file.
-    {
-      const std::filesystem::path probe =
-          out / (".aegsbfn-write-probe-" + std::to_string(::getpid()));
-      std::FILE* f = std::fopen(probe.c_str(), "wb");
-      if (f == nullptr)
-        throw UsageError("--out " + out.string() +
-                         ": cannot create files in the folder: " + std::strerror(errno));
-      std::fclose(f);
-      std::filesystem::remove(probe, ec);
-    }
-    if (ckpt.resume) {
-      for (const char* f : {"monitor.csv", "config.yaml", kRunIdentityFile})
-        if (!std::filesystem::exists(out / f, ec))
-          throw UsageError("--resume: --out " + out.string() + " holds no " + f +
-                           " (not a run folder of this version)");
-    } else {
-      for (const char* f : {"monitor.csv", "summary.json", "config.yaml", kRunIdentityFile})
-        if (std::filesystem::exists(out / f, ec))
-          throw UsageError("--out " + out.string() + " already holds a run (" + f +
-                           "); choose a new folder");
-    }
-  }
-
-  // Resume: the checkpoint, the folder and this invocation must be one run.
-  std::optional<io::MonitorLog> keptLog;
-  if (ckpt.resume) {
-    note.emplace(Setup::program, "reading the checkpoint " + *ckpt.resume);
-    CheckpointRunInfo info;
-    try {
-      const std::vector<std::uint8_t> bytes = io::readFileBytes(*ckpt.resume);
-      io::decodeAgentCheckpoint(bytes, *ckpt.resume, agent);
-      info = readCheckpointRunInfo(bytes, *ckpt.resume);
-    } catch (const std::exception& e) {
-      throw UsageError("--resume " + *ckpt.resume + ": " + e.what());
-    }
-    note.reset();
-    const std::filesystem::path idFile = out / kRunIdentityFile;
-    const RunIdentity folder = [&] {
-      try {
-        return readRunIdentity(idFile);
-      } catch (const std::runtime_error& e) {
-        throw UsageError(std::string("--resume: ") + e.what());
-      }
-    }();
-    if (info.identity.entries.empty())
-      throw UsageError("--resume " + *ckpt.resume +
-                       ": the checkpoint holds no run identity, so it cannot be matched to " +
-                       idFile.string());
-    std::string problems;
-    auto report = [&](const std::vector<std::string>& lines, const std::string& what) {
-      if (lines.empty()) return;
-      problems += "\n" + what + ":";
-      for (const auto& l : lines) problems += "\n" + l;
-    };
-    report(identityDifferences(info.identity, "the checkpoint", folder, idFile.string()),
-           "--resume " + *ckpt.resume + " is a checkpoint of another run than " + out.string());
-    report(identityDifferences(identity, "this invocation", folder, idFile.string()),
-           "this invocation's parameters differ from the run in " + out.string() +
-               " (--resume without --config reads " + (out / "config.yaml").string() + ")");
-    const std::uint64_t done = agent.counters().trials;
-    if (std::uint64_t(run.trials) < done)
-      problems += "\nrun.trials (--trials) = " + std::to_string(run.trials) +
-                  " is below the checkpoint's trial " + std::to_string(done) +
-                  "; a resume cannot undo trials";
-    else if (identity.value(kTrialsKey) != folder.value(kTrialsKey) && !ckpt.extendTrials)
-      problems += "\nrun.trials (--trials) = " + std::to_string(run.trials) + ", the run in " +
-                  out.string() + " has " + folder.value(kTrialsKey).value_or("nothing") +
-                  "; pass --extend-trials to change the length of the run";
-    for (const auto& [name, value] : runCounters())
-      if (!info.counters.contains(name))
-        problems += "\nthe checkpoint holds no counter." + name + " for summary.json";
-    try {
-      keptLog = io::readMonitor(out / "monitor.csv", io::MonitorTail::DropTorn);
-    } catch (const std::runtime_error& e) {
-      problems += std::string("\n") + e.what();
-    }
-    if (keptLog) {
-      std::erase_if(keptLog->rows, [&](const io::MonitorRow& r) { return r.trial > done; });
-      bool inOrder = keptLog->rows.size() == done;
-      for (std::size_t k = 0; inOrder && k < keptLog->rows.size(); ++k)
-        inOrder = keptLog->rows[k].trial == k + 1;
-      if (!inOrder)
-        problems += "\n" + (out / "monitor.csv").string() + " holds " +
-                    std::to_string(keptLog->rows.size()) + " rows up to trial " +
-                    std::to_string(done) + ", expected trials 1 to " + std::to_string(done);
-    }
-    if (!problems.empty()) throw UsageError("--resume refused (nothing changed):" + problems);
-    if constexpr (requires { setup.restoreRunCounters(info.counters); })
-      setup.restoreRunCounters(info.counters);
-  }
+  if (outDir) out = openRunFolder(*outDir, ckpt, lock);
+  if (ckpt.resume) resumeRun(setup, agent, task, out, identity, run, ckpt);
   if constexpr (requires {
                   setup.beforeTraining(agent, task, std::optional<std::filesystem::path>{});
                 }) {
@@ -540,19 +681,11 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
 
   // Outputs.
   std::optional<io::MonitorWriter> monitor;
-  std::optional<std::uint64_t> firstSuccess;
-  std::int64_t successes = 0;
-  std::vector<bool> history;  // success of every trial of the run
+  SuccessTally tally;
   const std::uint64_t done = agent.counters().trials;
   if (outDir && ckpt.resume) {
     const io::MonitorLog kept = io::truncateMonitor(out / "monitor.csv", done);
-    for (const io::MonitorRow& r : kept.rows) {
-      history.push_back(r.success);
-      if (r.success) {
-        ++successes;
-        if (!firstSuccess) firstSuccess = r.trial;
-      }
-    }
+    for (const io::MonitorRow& r : kept.rows) tally.add(r.success, r.trial);
     monitor.emplace(io::MonitorWriter::append(out / "monitor.csv", kept.tStart));
     if (ckpt.extendTrials) {  // the run's new length, in both records of the folder
       writeTextAtomically(out / "config.yaml", table.toYaml());
@@ -567,80 +700,34 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
   if (outDir) checkpoints.emplace(out / "checkpoints");
   // --eval-every: evaluations.csv (rewritten whole after each evaluation; on
   // --resume cut back to the checkpoint's trial) and the best evaluation.
-  std::string evaluations = std::string(kEvaluationsHeader) + "\n";
-  double bestRate = -1.0, bestReturn = -std::numeric_limits<double>::infinity();
-  std::optional<std::uint64_t> bestTrial;
-  std::int64_t evaluationsRun = 0;
+  EvaluationLog evaluations;
   if (outDir && ckpt.evalEvery > 0 && ckpt.resume &&
-      std::filesystem::exists(out / "evaluations.csv")) {
-    std::ifstream lines(out / "evaluations.csv");
-    std::string line;
-    std::getline(lines, line);  // the header
-    while (std::getline(lines, line)) {
-      std::vector<std::string> f;
-      std::istringstream cells(line);
-      for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
-      if (f.size() != 8 || std::stoull(f[1]) > done) continue;
-      evaluations += line + "\n";
-      ++evaluationsRun;
-      if (f[7] == "1") {
-        bestRate = std::stod(f[5]);
-        bestReturn = std::stod(f[2]);
-        bestTrial = std::stoull(f[1]);
-      }
-    }
-  }
+      std::filesystem::exists(out / "evaluations.csv"))
+    evaluations.keepRows(out / "evaluations.csv", done);
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
+  auto checkpointBytes = [&] {
+    return withRunIdentity(io::encodeAgentCheckpoint(agent, elapsed()), identity,
+                           runCountersOf(setup, task));
+  };
 
   ProgressDisplay display(std::int64_t(agent.counters().trials), run.trials, progress);
   auto saveCheckpoint = [&] {
-    if (checkpoints)
-      checkpoints->save(
-          agent.counters().trials,
-          withRunIdentity(io::encodeAgentCheckpoint(agent, elapsed()), identity, runCounters()));
+    if (checkpoints) checkpoints->save(agent.counters().trials, checkpointBytes());
   };
   auto evaluateNow = [&](std::uint64_t trial) {
     const EvalResult e =
         evaluateGreedy(agent, task, std::max<std::int64_t>(1, run.evalEpisodes), run.seed);
-    const bool best = betterEvaluation(e.successRate(), e.meanReturn, bestRate, bestReturn);
-    if (best) {
-      bestRate = e.successRate();
-      bestReturn = e.meanReturn;
-      bestTrial = trial;
-      if (checkpoints)
-        checkpoints->saveBest(
-            withRunIdentity(io::encodeAgentCheckpoint(agent, elapsed()), identity, runCounters()));
-    }
-    ++evaluationsRun;
-    evaluations += std::to_string(agent.counters().steps) + "," + std::to_string(trial) + "," +
-                   io::formatNumber(e.meanReturn) + "," + io::formatNumber(e.stdReturn) + "," +
-                   io::formatNumber(e.meanLength) + "," + io::formatNumber(e.successRate()) + "," +
-                   std::to_string(e.episodes) + "," + (best ? "1" : "0") + "\n";
-    if (outDir) writeTextAtomically(out / "evaluations.csv", evaluations);
+    if (evaluations.add(e, agent.counters().steps, trial) && checkpoints)
+      checkpoints->saveBest(checkpointBytes());
+    if (outDir) writeTextAtomically(out / "evaluations.csv", evaluations.text);
   };
   auto onTrial = [&](const TrialStats& s) {
     const bool ok = s.success.value_or(false);
-    history.push_back(ok);
-    if (ok) {
-      ++successes;
-      if (!firstSuccess) firstSuccess = s.trial + 1;
-    }
-    if (monitor) {
-      io::MonitorRow row;
-      row.r = s.trialReturn;
-      row.l = s.length;
-      row.t = monitor->elapsed();
-      row.trial = s.trial + 1;
-      row.success = ok;
-      row.actorUnits = s.actorUnits;
-      row.criticUnits = s.criticUnits;
-      row.allocations = s.allocations;
-      row.eliminations = s.eliminations;
-      monitor->write(row);
-    }
+    tally.add(ok, s.trial + 1);
+    if (monitor) monitor->write(monitorRow(s, ok, monitor->elapsed()));
     if constexpr (requires {
                     setup.afterTrial(agent, task, s, std::optional<std::filesystem::path>{});
                   })
@@ -662,42 +749,8 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
   const EvalResult eval = evaluateGreedy(agent, task, run.evalEpisodes, run.seed);
   const double wall = elapsed();
 
-  JsonObject summary;
-  summary.add("program", Setup::program)
-      .add("task", taskName)
-      .add("growth", run.growth)
-      .add("seed", static_cast<unsigned long long>(run.seed))
-      .add("trials", static_cast<long long>(agent.counters().trials))
-      .add("steps", static_cast<unsigned long long>(agent.counters().steps))
-      .add("first_success_trial",
-           firstSuccess ? std::optional<unsigned long long>(*firstSuccess) : std::nullopt)
-      .add("successes", static_cast<long long>(successes))
-      .add("success_rate_last_100", successRateOfLast(history, 100))
-      .add("eval_episodes", static_cast<long long>(eval.episodes))
-      .add("eval_mean_return", eval.meanReturn)
-      .add("eval_std_return", eval.stdReturn)
-      .add("eval_successes", static_cast<long long>(eval.successes))
-      .add("eval_success_rate", eval.successRate())
-      .add("eval_mean_length", eval.meanLength)
-      .add("evaluations", static_cast<long long>(evaluationsRun))
-      .add("best_eval_trial",
-           bestTrial ? std::optional<unsigned long long>(*bestTrial) : std::nullopt)
-      .add("best_eval_success_rate", bestTrial ? bestRate : std::nan(""))
-      .add("actor_units", static_cast<long long>(agent.actorNetwork().units()))
-      .add("critic_units", static_cast<long long>(agent.criticNetwork().units()))
-      .add("actor_allocations",
-           static_cast<unsigned long long>(agent.actorGrowth().counters().allocations))
-      .add("actor_eliminations",
-           static_cast<unsigned long long>(agent.actorGrowth().counters().eliminations))
-      .add("critic_allocations",
-           static_cast<unsigned long long>(agent.criticGrowth().counters().allocations))
-      .add("critic_eliminations",
-           static_cast<unsigned long long>(agent.criticGrowth().counters().eliminations))
-      .add("skipped_updates", static_cast<unsigned long long>(agent.counters().skippedUpdates))
-      .add("wall_seconds", wall);
-  if constexpr (requires { setup.addSummary(summary, task); }) setup.addSummary(summary, task);
-  if constexpr (requires { setup.addEvaluation(summary, agent); })
-    setup.addEvaluation(summary, agent);  // e.g. perturbed-start evaluation
+  const JsonObject summary =
+      runSummary(setup, agent, task, taskName, run, tally, evaluations, eval, wall);
   if (outDir) writeTextAtomically(out / "summary.json", summary.text());
   std::cout << summary.text();
   return 0;
@@ -775,6 +828,7 @@ int runLearningProgram(int argc, char** argv, Setup setup = {}) {
       if (seed) table.setFromText("run.seed", *seed, "--seed");
       if (trials) table.setFromText("run.trials", *trials, "--trials");
       if (evalEpisodes) table.setFromText("run.eval", *evalEpisodes, "--eval");
+      // The program's own flags that set config keys (through the same parser).
     } catch (const std::runtime_error& e) {
       throw UsageError(e.what());
     }

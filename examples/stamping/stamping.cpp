@@ -127,17 +127,17 @@ struct StampingSetup {
   StampingTask::Params task;
   // sigma 0.3 (ours): with 1.0 seed 1 drifts to a policy that throws the waist
   // left and falls within 0.5 s (docs/stamping.md).
-  Noise::Params noise{.sigma = 0.3, .tau = 0.1, .dt = 0.01};
+  Noise::Params noise{.sigma = 0.3, .tau = 0.1};
   std::int64_t logEvery = 100;
   std::string policy = "learn";
   AgentConfig agent = [] {
-    AgentConfig c;  // gamma, alpha, beta, lambda, dt are the paper's
-    c.uMax = {2.5e-3};
+    AgentConfig c;  // gamma, alpha, beta, lambda, dt are the paper's (the library's defaults)
+    c.learner.actor.uMax = {2.5e-3};
     c.actorShape.clear();
     for (int k = 0; k < 10; ++k) c.actorShape.insert(c.actorShape.end(), {2.0, 1.1});
     c.criticShape = c.actorShape;
-    c.aMin = 0.135;
-    c.tErase = 2.0;
+    c.growth.allocation.aMin = 0.135;
+    c.growth.tErase = 2.0;
     c.gridLower.assign(20, -0.5);
     c.gridUpper.assign(20, 0.5);
     c.gridCounts.assign(20, 1.0);
@@ -200,14 +200,18 @@ struct StampingSetup {
 
   /// The task: the model files' paths made absolute (resolvedModelPath, so
   /// config.yaml and the run identity name the files read), each file read
-  /// (a missing or bad one is named by its key).
+  /// (a missing or bad one is named by its key). agent.u_max owns the action
+  /// bound (eq. 1 keeps every action within it); the task's own clip
+  /// (task.u_max, a key of the task) guards its input with the same value,
+  /// so a config that sets another is refused.
   [[nodiscard]] StampingTask makeTask() {
     task.modelFile = aegsbfn::examples::resolvedModelPath(task.modelFile);
     task.gaitFile = aegsbfn::examples::resolvedModelPath(task.gaitFile);
-    if (task.dt != agent.dt)
+    if (task.dt != agent.learner.dt)
       throw std::invalid_argument("task.dt = " + std::to_string(task.dt) +
-                                  " differs from agent.dt = " + std::to_string(agent.dt));
-    if (agent.uMax.size() != 1 || agent.uMax[0] != task.uMax)
+                                  " differs from agent.dt = " + std::to_string(agent.learner.dt));
+    const std::vector<double>& uMax = agent.learner.actor.uMax;
+    if (uMax.size() != 1 || uMax[0] != task.uMax)
       throw std::invalid_argument("agent.u_max must be one value equal to task.u_max = " +
                                   std::to_string(task.uMax));
     if (logEvery < 0)
@@ -228,11 +232,6 @@ struct StampingSetup {
     StampingTask t(task);
     t.setRecording(true);
     return t;
-  }
-  [[nodiscard]] Noise makeNoise(double dt) const {
-    Noise::Params p = noise;
-    p.dt = dt;
-    return Noise(p);
   }
 
   /// The files of the run identity (their content is hashed into it).

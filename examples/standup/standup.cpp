@@ -273,8 +273,9 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
       }
     const StandUpTask::State stand = passes[ref].states.back();
     const StandUpTask::State start = passes[ref].states.front();  // deterministic
-    const double logAMin = std::log(agent.aMin);
-    const auto tEraseSteps = std::int64_t(std::floor(agent.tErase / task.dt * (1.0 + 1e-12)));
+    const double logAMin = std::log(agent.growth.allocation.aMin);
+    const auto tEraseSteps =
+        std::int64_t(std::floor(agent.growth.tErase / task.dt * (1.0 + 1e-12)));
     std::string csv =
         "checkpoint,trials,greedy_outcome,greedy_seconds,greedy_longest_standing_s,actor_units,"
         "critic_units,actor_near_stand,critic_near_stand,value_stand,noise_scale_stand,u_hip_stand,"
@@ -312,9 +313,9 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
         int count = 0;
         for (std::size_t step = 0; step < passes[k].states.size(); ++step) {
           net.evaluate(passes[k].states[step], ws);
-          xi = agent.eta * xi + ws.activations().template cast<double>();
+          xi = agent.growth.eta * xi + ws.activations().template cast<double>();
           for (Index i = 0; i < net.units(); ++i)
-            if (!hit[std::size_t(i)] && xi[i] > agent.xiMax &&
+            if (!hit[std::size_t(i)] && xi[i] > agent.growth.xiMax &&
                 net.unitAgeSteps()[i] + std::int64_t(step) > tEraseSteps) {
               hit[std::size_t(i)] = true;
               ++count;

@@ -25,7 +25,6 @@
 #pragma once
 
 #include <cstdint>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -56,7 +55,7 @@ struct StandUpSetup {
   // standUpExperimentParams()); presets/paper-model.yaml restores the plain model.
   StandUpTask::Params task = standUpExperimentParams();
   Noise::Params noise{
-      .sigma = 0.3, .tau = 0.1, .dt = 0.01, .v0 = -6.0, .v1 = -1.0, .minScale = 0.1};
+      .lowPass = {.sigma = 0.3, .tau = 0.1}, .v0 = -6.0, .v1 = -1.0, .minScale = 0.1};
   /// Exploration that settles with the recent success rate (success_settling.hpp;
   /// not the paper's); floor 1: off.
   SuccessSettling::Params settle{.window = 100, .floor = 1.0};
@@ -67,8 +66,7 @@ struct StandUpSetup {
   StandUpPerturbation perturbation;
   std::int64_t trajectoryEvery = 500;
   AgentConfig agent = [] {
-    AgentConfig c;  // gamma, alpha, beta, lambda, dt and the growth defaults are the paper's
-    c.uMax = {std::numbers::pi / 36.0};
+    AgentConfig c;  // the paper's learner and growth: the library's defaults (u_max pi/36)
     c.actorShape = {1.0, 0.57, 1.0, 0.57, 1.0, 0.57, 1.0, 0.57};
     c.criticShape = c.actorShape;
     c.gridLower = {-2.0, -3.0, 0.0, -3.0, -1.0, -3.0, -0.8, -3.0};
@@ -137,8 +135,8 @@ struct StandUpSetup {
           "perturbed evaluation starts: the push lasts this many s");
     t.add("task.trajectory_every", &trajectoryEvery,
           "write the trajectory CSV of every Nth trial (0: none; first success and last always)");
-    t.add("noise.sigma", &noise.sigma, "low-pass noise: stationary sd, pre-squash units");
-    t.add("noise.tau", &noise.tau, "low-pass noise: filter time constant, s");
+    t.add("noise.sigma", &noise.lowPass.sigma, "low-pass noise: stationary sd, pre-squash units");
+    t.add("noise.tau", &noise.lowPass.tau, "low-pass noise: filter time constant, s");
     t.add("noise.v0", &noise.v0,
           "value scaling (on when v1 > v0; off by default): full noise where V(s) <= v0");
     t.add("noise.v1", &noise.v1, "value scaling: noise times min_scale where V(s) >= v1");
@@ -156,10 +154,14 @@ struct StandUpSetup {
   /// Throws std::invalid_argument when the task and agent disagree, a
   /// task.* parameter is bad or a model file cannot be read (naming its key).
   void validate() const {
-    if (task.dt != agent.dt)
+    // agent.u_max owns the action bound (eq. 1 keeps every action within
+    // it); the task's clip (task.u_max, a key of the task) guards its input
+    // with the same value, so a config that sets another is refused.
+    if (task.dt != agent.learner.dt)
       throw std::invalid_argument("task.dt = " + std::to_string(task.dt) +
-                                  " differs from agent.dt = " + std::to_string(agent.dt));
-    if (agent.uMax.size() != 1 || agent.uMax[0] != task.uMax)
+                                  " differs from agent.dt = " + std::to_string(agent.learner.dt));
+    const std::vector<double>& uMax = agent.learner.actor.uMax;
+    if (uMax.size() != 1 || uMax[0] != task.uMax)
       throw std::invalid_argument("agent.u_max must be one value equal to task.u_max = " +
                                   std::to_string(task.uMax));
     if (trajectoryEvery < 0)
@@ -194,13 +196,9 @@ struct StandUpSetup {
     return {task.robotUrdf, task.chairUrdf};
   }
 
-  /// The noise with control period dt; validates the settling parameters with it.
-  [[nodiscard]] Noise makeNoise(double dt) const {
-    Noise::Params p = noise;
-    p.dt = dt;
-    (void)SuccessSettling(settle);
-    return Noise(p);
-  }
+  /// Validates the settling parameters, with the noise's (makeAgent calls it
+  /// when it builds the agent, which builds the noise with agent.dt).
+  void checkNoise() const { (void)SuccessSettling(settle); }
 };
 
 }  // namespace aegsbfn::examples

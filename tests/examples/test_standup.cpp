@@ -567,13 +567,13 @@ TEST_CASE("StandUpTask: sitting still for the whole trial times out without succ
 TEST_CASE("ValueScaledLowPassNoise: off it is LowPassNoise, on it shrinks with the value",
           "[standup][noise]") {
   using aegsbfn::ValueScaledLowPassNoise;
-  LowPassNoise plain(LowPassNoise::Params{0.7, 0.1, 0.01});
-  ValueScaledLowPassNoise off(ValueScaledLowPassNoise::Params{0.7, 0.1, 0.01});
-  ValueScaledLowPassNoise::Params p{0.7, 0.1, 0.01};
+  LowPassNoise plain(LowPassNoise::Params{0.7, 0.1}, 0.01);
+  ValueScaledLowPassNoise off(ValueScaledLowPassNoise::Params{{0.7, 0.1}}, 0.01);
+  ValueScaledLowPassNoise::Params p{{0.7, 0.1}};
   p.v0 = -6.0;
   p.v1 = 0.0;
   p.minScale = 0.1;
-  ValueScaledLowPassNoise on(p);
+  ValueScaledLowPassNoise on(p, 0.01);
   CHECK_FALSE(off.scaled());
   CHECK(on.scaled());
   CHECK(on.scale(-10.0) == 1.0);
@@ -596,11 +596,11 @@ TEST_CASE("ValueScaledLowPassNoise: off it is LowPassNoise, on it shrinks with t
     for (int j = 0; j < 3; ++j) CHECK(c[j] == Approx(a[j] * on.scale(v)).epsilon(1e-15));
     CHECK(on.state() == plain.state());  // the filter runs unscaled
   }
-  ValueScaledLowPassNoise::Params bad{0.7, 0.1, 0.01};
+  ValueScaledLowPassNoise::Params bad{{0.7, 0.1}};
   bad.minScale = 1.5;
-  bad.tau = -1.0;
+  bad.lowPass.tau = -1.0;
   try {
-    ValueScaledLowPassNoise n(bad);
+    ValueScaledLowPassNoise n(bad, 0.01);
     FAIL("no exception");
   } catch (const std::invalid_argument& e) {
     const std::string m = e.what();

@@ -15,6 +15,9 @@ using namespace aegsbfn::test;
 
 namespace {
 
+/// The control period of every policy below, s.
+constexpr double kDt = 0.01;
+
 /// A small harness: one network, one policy, a step = evaluate + afterStep.
 template <class Net>
 struct Harness {
@@ -27,7 +30,7 @@ struct Harness {
       : net(ShapeMatrix<Net::StateDimAtCompileTime, typename Net::ScalarType>::uniform(
                 n, typename Net::ScalarType(1)),
             1, netParams),
-        growth(params),
+        growth(params, kDt),
         ws(net.makeWorkspace()) {}
 
   GrowthEvent step(const typename Net::StateVector& s, double h) {
@@ -42,12 +45,11 @@ struct Harness {
 };
 
 /// Parameters with short times so that scripts stay short: T_add = 5 steps,
-/// T_erase = 3 steps, eta = 0.9, xi_max = 5.
+/// T_erase = 3 steps, eta = 0.9, xi_max = 5 (at dt = kDt).
 AeGsbfnGrowth::Params shortTimes() {
   AeGsbfnGrowth::Params p;
   p.tAdd = 0.05;
   p.tErase = 0.03;
-  p.dt = 0.01;
   return p;
 }
 
@@ -59,14 +61,14 @@ const Eigen::Vector2d kFar(100, 0);  // a ~ 0 for every unit used below
 
 TEST_CASE("AE-GSBFN defaults are the stand-up values and tau starts at T_add + dt",
           "[growth][ae-gsbfn]") {
-  const AeGsbfnGrowth growth;
+  const AeGsbfnGrowth growth({}, 0.01);
   CHECK(growth.params().allocation.deltaMax == 0.5);
   CHECK(growth.params().allocation.aMin == 0.4);
   CHECK(growth.params().tAdd == 1.0);
   CHECK(growth.params().eta == 0.9);
   CHECK(growth.params().xiMax == 5.0);
   CHECK(growth.params().tErase == 3.0);
-  CHECK(growth.params().dt == 0.01);
+  CHECK(growth.dt() == 0.01);
   CHECK(growth.allocationBlockSteps() == 100);  // floor(1.0 / 0.01) despite rounding
   CHECK(growth.eraseAgeSteps() == 300);
   CHECK(growth.state().stepsSinceElimination == 101);
@@ -294,24 +296,25 @@ TEST_CASE("AE-GSBFN parameters: each bad field, several reported at once", "[gro
       {with([](auto& p) { p.xiMax = std::numeric_limits<double>::infinity(); }),
        "xiMax must be finite and > 0, got inf"},
       {with([](auto& p) { p.tErase = -3; }), "tErase must be finite and >= 0, got -3"},
-      {with([](auto& p) { p.dt = 0; }), "dt must be finite and > 0, got 0"},
-      {with([&](auto& p) { p.dt = nan; }), "dt must be finite and > 0, got nan"},
       {with([](auto& p) { p.allocation.deltaMax = -0.5; }),
        "deltaMax must be finite and >= 0, got -0.5"},
       {with([](auto& p) { p.allocation.aMin = 2; }), "aMin must be in (0, 1), got 2"},
   };
   for (const auto& [params, message] : cases)
-    REQUIRE_THROWS_MATCHES(AeGsbfnGrowth(params), std::invalid_argument,
+    REQUIRE_THROWS_MATCHES(AeGsbfnGrowth(params, kDt), std::invalid_argument,
+                           Message(std::string("AeGsbfnGrowth::Params: ") + message));
+  for (const auto& [dt, message] : {std::pair{0.0, "dt must be finite and > 0, got 0"},
+                                    std::pair{nan, "dt must be finite and > 0, got nan"}})
+    REQUIRE_THROWS_MATCHES(AeGsbfnGrowth({}, dt), std::invalid_argument,
                            Message(std::string("AeGsbfnGrowth::Params: ") + message));
   AeGsbfnGrowth::Params many;
   many.allocation.aMin = 0;
   many.eta = 2;
-  many.dt = -0.01;
-  REQUIRE_THROWS_MATCHES(AeGsbfnGrowth(many), std::invalid_argument,
+  REQUIRE_THROWS_MATCHES(AeGsbfnGrowth(many, -0.01), std::invalid_argument,
                          Message("AeGsbfnGrowth::Params: aMin must be in (0, 1), got 0; "
                                  "eta must be in [0, 1), got 2; "
                                  "dt must be finite and > 0, got -0.01"));
-  AeGsbfnGrowth growth;
+  AeGsbfnGrowth growth({}, kDt);
   REQUIRE_THROWS_MATCHES(
       growth.restore({.stepsSinceElimination = -1, .counters = {}}), std::invalid_argument,
       Message("AeGsbfnGrowth::restore: stepsSinceElimination must be >= 0, got -1"));

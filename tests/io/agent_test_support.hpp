@@ -17,25 +17,22 @@ using TestAgent = ActorCritic<2, 1, AeGsbfnGrowth, AeGsbfnGrowth, LowPassNoise, 
 
 inline TestAgent makeTestAgent(std::uint64_t seed, double gamma = 0.95) {
   ActorCriticParams p;
-  p.gamma = gamma;
+  p.critic.gamma = gamma;
   p.dt = 0.05;
-  p.uMax = {2.0};
+  p.actor.uMax = {2.0};
   AeGsbfnGrowth::Params g;
-  g.dt = 0.05;
   g.tAdd = 0.5;
   g.tErase = 1.0;
   g.xiMax = 3.0;
   g.allocation.deltaMax = 0.05;
   g.allocation.aMin = 0.5;
   LowPassNoise::Params n;
-  n.dt = 0.05;
   n.tau = 0.2;
   n.sigma = 0.8;
   using ActorNet = TestAgent::ActorNetwork;
   using CriticNet = TestAgent::CriticNetwork;
   return TestAgent(p, ActorNet(ActorNet::Shape::uniform(2, 4.0)),
-                   CriticNet(CriticNet::Shape::uniform(2, 4.0)), AeGsbfnGrowth(g), AeGsbfnGrowth(g),
-                   LowPassNoise(n), RandomStream(seed));
+                   CriticNet(CriticNet::Shape::uniform(2, 4.0)), g, g, n, RandomStream(seed));
 }
 
 /// The monitor row of a trial (t = 0: wall time is not compared).

@@ -20,9 +20,11 @@ namespace aegsbfn::test {
 /// Noise that replays given vectors (then zeros), for hand-computed steps.
 class ScriptedNoise {
  public:
+  struct Params {
+    std::vector<std::vector<double>> script;  ///< n(t) of the first steps
+  };
   struct State {};
-  explicit ScriptedNoise(std::vector<std::vector<double>> script = {})
-      : script_(script.begin(), script.end()) {}
+  explicit ScriptedNoise(Params p = {}) : script_(p.script.begin(), p.script.end()) {}
   void beginTrial(Index) {}
   template <class Derived>
   void sample(RandomStream&, double value, Eigen::MatrixBase<Derived>& out) {

@@ -1,7 +1,7 @@
-// The opt-in actor eligibility trace (ActorCriticParams::actorLambda,
-// GullapalliParams::traceDecay): off by default and then exactly eq. 4;
-// on, two steps against values computed by hand from
-//   e_ij <- gamma * actorLambda * e_ij + n_j b_i,   w_ij += alpha delta e_ij;
+// The opt-in actor eligibility trace (GullapalliParams::lambda, decay
+// gamma * lambda with the learner's gamma): off by default and then exactly
+// eq. 4; on, two steps against values computed by hand from
+//   e_ij <- gamma * lambda * e_ij + n_j b_i,   w_ij += alpha delta e_ij;
 // reset at a trial start; bad values are rejected.
 #include <catch2/catch.hpp>
 
@@ -37,10 +37,9 @@ Agent makeAgent(double actorLambda, std::vector<std::vector<double>> noise) {
     actor.weights(i)(1) = kW[i][1];
   }
   ActorCriticParams p;
-  p.uMax = {0.5, 2.0};
-  p.actorLambda = actorLambda;
-  return Agent(p, std::move(actor), std::move(critic), NoGrowth{}, NoGrowth{},
-               ScriptedNoise(std::move(noise)), RandomStream(1));
+  p.actor.uMax = {0.5, 2.0};
+  p.actor.lambda = actorLambda;
+  return Agent(p, std::move(actor), std::move(critic), {}, {}, {std::move(noise)}, RandomStream(1));
 }
 
 // b_i(s) by eqs. 8-9 with M = I.
@@ -59,9 +58,8 @@ double value(const Agent& agent, const std::vector<double>& b) {
 
 TEST_CASE("actor trace: off by default, the update is eq. 4 and leaves the trace array alone",
           "[learning][actor_trace]") {
-  CHECK(ActorCriticParams{}.actorLambda == 0.0);
-  CHECK(ActorCriticParams{}.actor().traceDecay == 0.0);
-  CHECK(GullapalliParams{}.traceDecay == 0.0);
+  CHECK(ActorCriticParams{}.actor.lambda == 0.0);
+  CHECK(GullapalliParams{}.lambda == 0.0);
   Agent agent = makeAgent(0.0, {{0.4, -0.7}, {-0.2, 0.3}});
   const Eigen::Vector2d s0(0.3, 0.3), s1(0.6, 0.6), s2(0.1, 0.1);
   const auto b0 = basis(s0), b1 = basis(s1);
@@ -83,7 +81,7 @@ TEST_CASE("actor trace: off by default, the update is eq. 4 and leaves the trace
 TEST_CASE("actor trace: two steps by hand, and a new trial clears it", "[learning][actor_trace]") {
   const double lambda = 0.8, decay = 0.9 * lambda;
   Agent agent = makeAgent(lambda, {{0.4, -0.7}, {-0.2, 0.3}, {1.0, 1.0}});
-  CHECK(agent.actor().params().traceDecay == Approx(decay));
+  CHECK(agent.actor().traceDecay() == Approx(decay));
   const Eigen::Vector2d s0(0.3, 0.3), s1(0.6, 0.6), s2(0.1, 0.1);
   const auto b0 = basis(s0), b1 = basis(s1), b2 = basis(s2);
   const double n[2][2] = {{0.4, -0.7}, {-0.2, 0.3}};
@@ -128,8 +126,8 @@ TEST_CASE("actor trace: setActorLambda switches it between trials, bad values ar
           "[learning][actor_trace]") {
   Agent agent = makeAgent(0.0, {{0.4, -0.7}, {-0.2, 0.3}});
   agent.setActorLambda(0.5);
-  CHECK(agent.params().actorLambda == 0.5);
-  CHECK(agent.actor().params().traceDecay == Approx(0.45));
+  CHECK(agent.params().actor.lambda == 0.5);
+  CHECK(agent.actor().traceDecay() == Approx(0.45));
   const Eigen::Vector2d s0(0.3, 0.3), s1(0.6, 0.6), s2(0.1, 0.1);
   agent.beginTrial(s0);
   agent.act(s0);
@@ -142,22 +140,24 @@ TEST_CASE("actor trace: setActorLambda switches it between trials, bad values ar
   REQUIRE_THROWS_AS(agent.setActorLambda(1.5), std::invalid_argument);
   REQUIRE_THROWS_AS(agent.setActorLambda(-0.1), std::invalid_argument);
   REQUIRE_THROWS_AS(agent.setActorLambda(std::nan("")), std::invalid_argument);
-  CHECK(agent.params().actorLambda == 0.5);  // unchanged after a refusal
-  CHECK(agent.actor().params().traceDecay == Approx(0.45));
+  CHECK(agent.params().actor.lambda == 0.5);  // unchanged after a refusal
+  CHECK(agent.actor().params().lambda == 0.5);
+  CHECK(agent.actor().traceDecay() == Approx(0.45));
 
   ActorCriticParams p;
-  p.gamma = 1.0;
-  p.actorLambda = 1.0;  // decay 1: the trace would never fade
+  p.critic.gamma = 1.0;
+  p.actor.lambda = 1.0;  // decay 1: the trace would never fade
   ProblemList problems("test");
   p.validate(problems, 2);
-  REQUIRE_FALSE(problems.empty());
-  p.actorLambda = 2.0;
+  REQUIRE_THROWS_WITH(problems.throwIfAny(),
+                      "test: the actor trace decay gamma * lambda must be < 1, got 1");
+  p.actor.lambda = 2.0;
   ProblemList more("test");
   p.validate(more, 2);
   try {
     more.throwIfAny();
     FAIL("no exception");
   } catch (const std::invalid_argument& e) {
-    CHECK(std::string(e.what()).find("actorLambda must be in [0, 1]") != std::string::npos);
+    CHECK(std::string(e.what()).find("actor lambda must be in [0, 1], got 2") != std::string::npos);
   }
 }

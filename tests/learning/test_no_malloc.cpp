@@ -124,8 +124,7 @@ TEMPLATE_TEST_CASE("act + learn with 72 fixed units allocate nothing", "[learnin
   using Agent = ActorCritic<8, 3, NoGrowth, NoGrowth, TestType>;
   const auto shape = ShapeMatrix<8>::diagonal(paperShape);
   Agent agent(ActorCriticParams{}, typename Agent::ActorNetwork(shape, 3),
-              typename Agent::CriticNetwork(shape), NoGrowth{}, NoGrowth{}, TestType{},
-              RandomStream(1));
+              typename Agent::CriticNetwork(shape), {}, {}, {}, RandomStream(1));
   RandomStream rng(aegsbfn::test::testSeed(31));
   placeUnits(agent, 72, rng);
   Vector<double, 8> s = Vector<double, 8>::Zero(), next;
@@ -154,8 +153,8 @@ TEST_CASE("act + learn with AE-GSBFN growth allocate nothing within the reserved
   gp.allocation.deltaMax = 0.0;  // allocate wherever the state is new
   gp.tErase = 0.5;
   gp.xiMax = 2.0;  // and eliminate often
-  Agent agent(ActorCriticParams{}, Agent::ActorNetwork(shape, 3), Agent::CriticNetwork(shape),
-              AeGsbfnGrowth(gp), AeGsbfnGrowth(gp), LowPassNoise{}, RandomStream(2));
+  Agent agent(ActorCriticParams{}, Agent::ActorNetwork(shape, 3), Agent::CriticNetwork(shape), gp,
+              gp, {}, RandomStream(2));
   const Index capacity = agent.criticNetwork().capacity();
   RandomStream rng(aegsbfn::test::testSeed(32));
   Vector<double, 8> s = Vector<double, 8>::Zero(), next;

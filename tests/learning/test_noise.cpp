@@ -70,7 +70,7 @@ TEST_CASE("ValueScaledNoise: sigma0 * min(1, max(0, (V1 - V)/(V1 - V0)))", "[lea
 
 TEST_CASE("LowPassNoise is an OU process with stationary sigma and lag-1 correlation exp(-dt/tau)",
           "[learning][noise]") {
-  LowPassNoise noise({0.6, 0.1, 0.01});
+  LowPassNoise noise({0.6, 0.1}, 0.01);
   REQUIRE(noise.decay() == Approx(std::exp(-0.1)));
   RandomStream rng(aegsbfn::test::testSeed(13));
   const auto m = moments(noise, rng, 0.0, 400000);
@@ -81,7 +81,7 @@ TEST_CASE("LowPassNoise is an OU process with stationary sigma and lag-1 correla
   const LowPassNoise::State saved = noise.state();
   REQUIRE(saved.filter.size() == 2);
   REQUIRE_FALSE(saved.filter.isZero(0));
-  LowPassNoise other({0.6, 0.1, 0.01});
+  LowPassNoise other({0.6, 0.1}, 0.01);
   other.restore(saved);
   RandomStream r1(4), r2(4);
   Eigen::Vector2d x1, x2;
@@ -110,7 +110,7 @@ TEST_CASE("noise parameters are validated with every problem in one message", "[
   REQUIRE_THROWS_WITH(ValueScaledNoise({-0.5, 1.0, 1.0}),
                       "ValueScaledNoise::Params: sigma0 must be finite and >= 0, got -0.5; v1 "
                       "must be > v0, got v0 = 1 and v1 = 1");
-  REQUIRE_THROWS_WITH(LowPassNoise({0.5, 0.0, -0.01}),
+  REQUIRE_THROWS_WITH(LowPassNoise({0.5, 0.0}, -0.01),
                       "LowPassNoise::Params: tau must be finite and > 0, got 0; dt must be "
                       "finite and > 0, got -0.01");
 }

@@ -31,11 +31,10 @@ Agent makeAgent(std::uint64_t seed) {
     critic.weights(i)(0) = init.normal();
   }
   ActorCriticParams p;
-  p.uMax = {1.0};
+  p.actor.uMax = {1.0};
   AeGsbfnGrowth::Params gp;
   gp.allocation.deltaMax = 0.0;  // allocate whenever a state is far from every unit
-  return Agent(p, std::move(actor), std::move(critic), AeGsbfnGrowth(gp), AeGsbfnGrowth(gp),
-               WhiteGaussianNoise{}, RandomStream(seed));
+  return Agent(p, std::move(actor), std::move(critic), gp, gp, {}, RandomStream(seed));
 }
 
 struct Snapshot {
@@ -138,8 +137,8 @@ TEST_CASE("misuse of the step protocol throws", "[learning][actor_critic]") {
   using DynAgent = ActorCritic<Dynamic, Dynamic, AeGsbfnGrowth, AeGsbfnGrowth, WhiteGaussianNoise>;
   auto shape = ShapeMatrix<Dynamic>::uniform(3, 1.0);
   ActorCriticParams p;
-  DynAgent dyn(p, DynAgent::ActorNetwork(shape, 2), DynAgent::CriticNetwork(shape), AeGsbfnGrowth{},
-               AeGsbfnGrowth{}, WhiteGaussianNoise{}, RandomStream(1));
+  DynAgent dyn(p, DynAgent::ActorNetwork(shape, 2), DynAgent::CriticNetwork(shape), {}, {}, {},
+               RandomStream(1));
   REQUIRE_THROWS_WITH(dyn.beginTrial(Eigen::VectorXd::Zero(4)),
                       Catch::Contains("expected a state of 3 entries, got 4x1"));
   dyn.beginTrial(Eigen::VectorXd::Zero(3));

@@ -71,10 +71,10 @@ struct Fixture {
       actorNet.weights(i)(1) = Scalar(w[i][1]);
     }
     ActorCriticParams p;
-    p.uMax = {0.5, 2.0};
-    p.traceOrder = order;
-    return Agent(p, std::move(actorNet), std::move(criticNet), RecordingGrowth{}, RecordingGrowth{},
-                 ScriptedNoise(std::move(noise)), RandomStream(1));
+    p.actor.uMax = {0.5, 2.0};
+    p.critic.traceOrder = order;
+    return Agent(p, std::move(actorNet), std::move(criticNet), {}, {}, {std::move(noise)},
+                 RandomStream(1));
   }
 
   std::vector<double> b(const State& s) const {
@@ -210,9 +210,8 @@ TEST_CASE("after the critic grows, V(s(t+1)) is re-evaluated with the new unit",
   gp.allocation.deltaMax = 0.0;
   gp.allocation.aMin = 0.999;
   ActorCriticParams p;
-  p.uMax = {1.0};
-  Agent agent(p, std::move(actor), std::move(critic), NoGrowth{}, AGsbfnGrowth(gp),
-              ScriptedNoise({{0.5}, {0.5}}), RandomStream(3));
+  p.actor.uMax = {1.0};
+  Agent agent(p, std::move(actor), std::move(critic), {}, gp, {{{0.5}, {0.5}}}, RandomStream(3));
   const Eigen::Vector2d s0(1.0, 0.5), s1(1.5, -0.5);
   agent.beginTrial(s0);
   agent.act(s0);

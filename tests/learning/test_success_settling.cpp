@@ -65,8 +65,8 @@ TEST_CASE(
     "ValueScaledLowPassNoise: the trial scale multiplies the draws, 1 leaves them bit for bit",
     "[learning][settling][noise]") {
   ValueScaledLowPassNoise::Params p{
-      .sigma = 0.7, .tau = 0.1, .dt = 0.01, .v0 = -6.0, .v1 = -1.0, .minScale = 0.1};
-  ValueScaledLowPassNoise plain(p), one(p), half(p);
+      .lowPass = {.sigma = 0.7, .tau = 0.1}, .v0 = -6.0, .v1 = -1.0, .minScale = 0.1};
+  ValueScaledLowPassNoise plain(p, 0.01), one(p, 0.01), half(p, 0.01);
   one.setTrialScale(1.0);
   half.setTrialScale(0.5);
   CHECK(half.trialScale() == 0.5);
@@ -86,8 +86,8 @@ TEST_CASE(
   CHECK(half.state() == plain.state());  // the filter runs unscaled
 
   // Both scalings off: LowPassNoise's draws bit for bit.
-  ValueScaledLowPassNoise off({.sigma = 0.7, .tau = 0.1, .dt = 0.01});
-  LowPassNoise low({0.7, 0.1, 0.01});
+  ValueScaledLowPassNoise off({.lowPass = {.sigma = 0.7, .tau = 0.1}}, 0.01);
+  LowPassNoise low({0.7, 0.1}, 0.01);
   RandomStream r4(9), r5(9);
   off.beginTrial(3);
   low.beginTrial(3);
@@ -123,10 +123,10 @@ TEST_CASE("settlingCallback: train() trials settle the agent's noise to the floo
           "[learning][settling]") {
   using Agent = ActorCritic<2, 1, AGsbfnGrowth, AGsbfnGrowth, ValueScaledLowPassNoise>;
   ActorCriticParams p;
-  p.uMax = {1.0};
+  p.actor.uMax = {1.0};
   auto shape = ShapeMatrix<2>::uniform(2, 1.0);
-  Agent agent(p, Agent::ActorNetwork(shape), Agent::CriticNetwork(shape), AGsbfnGrowth{},
-              AGsbfnGrowth{}, ValueScaledLowPassNoise({.sigma = 0.3}), RandomStream(1));
+  Agent agent(p, Agent::ActorNetwork(shape), Agent::CriticNetwork(shape), {}, {},
+              {.lowPass = {.sigma = 0.3}}, RandomStream(1));
   SuccessSettling settling({.window = 10, .floor = 0.25});
   AlwaysSucceeds task;
   TrainOptions o;

@@ -31,17 +31,16 @@ template <class Scalar = double>
 Agent2<Scalar> makeAgent(std::uint64_t seed, double alpha = 0.1, double beta = 0.02) {
   ActorCriticParams p;
   p.dt = 0.05;
-  p.uMax = {2.0};
-  p.alpha = alpha;
-  p.beta = beta;
+  p.actor.uMax = {2.0};
+  p.actor.alpha = alpha;
+  p.critic.beta = beta;
   AeGsbfnGrowth::Params gp;
-  gp.dt = 0.05;
   gp.allocation.deltaMax = 0.1;
   gp.allocation.aMin = 0.5;
   auto shape = ShapeMatrix<2, Scalar>::uniform(2, Scalar(2));
   return Agent2<Scalar>(p, typename Agent2<Scalar>::ActorNetwork(shape),
-                        typename Agent2<Scalar>::CriticNetwork(shape), AeGsbfnGrowth(gp),
-                        AeGsbfnGrowth(gp), WhiteGaussianNoise({0.5}), RandomStream(seed));
+                        typename Agent2<Scalar>::CriticNetwork(shape), gp, gp, {0.5},
+                        RandomStream(seed));
 }
 
 bool sameExceptWallTime(const TrialStats& a, const TrialStats& b) {

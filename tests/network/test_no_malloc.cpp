@@ -45,7 +45,7 @@ void checkStepAllocatesNothing(bool fullShape) {
   Net net = randomNetwork<Net>(rng, StateDim, 40, fullShape);
   // Age the units so that elimination is possible (removal allocates nothing).
   net.unitAgeSteps().setConstant(1000);
-  AeGsbfnGrowth growth;
+  AeGsbfnGrowth growth({}, 0.01);
   auto ws = net.makeWorkspace();
   typename Net::StateVector s = net.centre(7);
   std::size_t eliminations = 0;

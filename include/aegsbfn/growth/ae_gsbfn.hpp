@@ -12,6 +12,8 @@
 //   3. a unit is added at s(t) when eq. 10 holds and tau > T_add    (eq. 11)
 //      (so no unit is re-allocated right after an elimination);
 //   4. every psi_i and tau advance by one step dt.
+// The control period dt is the learner's (ActorCriticParams::dt), handed to
+// the policy when the learner builds it (core/policy_params.hpp).
 // Time is counted in whole control steps; "tau > T_add" means more than
 // floor(T_add/dt) steps have passed, which makes the rule exact for the
 // paper's values (T_add = 1 s at dt = 0.01 s is 100 steps).
@@ -43,7 +45,6 @@ class AeGsbfnGrowth {
     double eta = 0.9;     ///< eta: decay of the activation trace per step, in [0, 1)
     double xiMax = 5.0;   ///< xi_max: activation-trace threshold for elimination
     double tErase = 3.0;  ///< T_erase, s: minimum age of a unit before it may be eliminated
-    double dt = 0.01;     ///< control period, s
   };
 
   /// The policy's whole mutable state (for checkpoints).
@@ -53,8 +54,9 @@ class AeGsbfnGrowth {
     friend bool operator==(const State&, const State&) = default;
   };
 
-  AeGsbfnGrowth() : AeGsbfnGrowth(Params{}) {}
-  explicit AeGsbfnGrowth(Params params) : params_(params) {
+  /// @param params validated here; throws std::invalid_argument listing every problem.
+  /// @param dt the learner's control period, s (> 0).
+  AeGsbfnGrowth(Params params, double dt) : params_(params), dt_(dt) {
     ProblemList problems("AeGsbfnGrowth::Params");
     params_.allocation.validate(problems);
     if (!(std::isfinite(params_.tAdd) && params_.tAdd >= 0.0))
@@ -65,7 +67,7 @@ class AeGsbfnGrowth {
       problems.add("xiMax must be finite and > 0, got ", params_.xiMax);
     if (!(std::isfinite(params_.tErase) && params_.tErase >= 0.0))
       problems.add("tErase must be finite and >= 0, got ", params_.tErase);
-    problems.requirePositive("dt", params_.dt);
+    problems.requirePositive("dt", dt_);
     problems.throwIfAny();
     tAddSteps_ = wholeSteps(params_.tAdd);
     tEraseSteps_ = wholeSteps(params_.tErase);
@@ -117,6 +119,8 @@ class AeGsbfnGrowth {
 
   [[nodiscard]] GrowthCounters counters() const noexcept { return state_.counters; }
   [[nodiscard]] const Params& params() const noexcept { return params_; }
+  /// The control period, s (the learner's).
+  [[nodiscard]] double dt() const noexcept { return dt_; }
   [[nodiscard]] const State& state() const noexcept { return state_; }
   void restore(const State& s) {
     if (s.stepsSinceElimination < 0)
@@ -127,7 +131,7 @@ class AeGsbfnGrowth {
 
   /// tau in seconds.
   [[nodiscard]] double timeSinceElimination() const noexcept {
-    return double(state_.stepsSinceElimination) * params_.dt;
+    return double(state_.stepsSinceElimination) * dt_;
   }
   /// floor(T_add / dt): tau must exceed this many steps for an allocation.
   [[nodiscard]] std::int64_t allocationBlockSteps() const noexcept { return tAddSteps_; }
@@ -137,10 +141,11 @@ class AeGsbfnGrowth {
  private:
   std::int64_t wholeSteps(double seconds) const {
     // The relative nudge absorbs the rounding of T/dt (1.0/0.01 = 99.999...).
-    return static_cast<std::int64_t>(std::floor(seconds / params_.dt * (1.0 + 1e-12)));
+    return static_cast<std::int64_t>(std::floor(seconds / dt_ * (1.0 + 1e-12)));
   }
 
   Params params_;
+  double dt_;
   State state_;
   std::int64_t tAddSteps_ = 0;
   std::int64_t tEraseSteps_ = 0;

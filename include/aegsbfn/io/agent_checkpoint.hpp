@@ -60,11 +60,15 @@ template <int S, int A, class AG, class CG, class N, class Scalar>
 [[nodiscard]] std::vector<NamedValue> agentHyperParameters(
     const ActorCritic<S, A, AG, CG, N, Scalar>& agent) {
   const auto& p = agent.params();
-  std::vector<NamedValue> out{
-      {"gamma", p.gamma}, {"alpha", p.alpha}, {"beta", p.beta}, {"lambda", p.lambda}, {"dt", p.dt}};
-  for (std::size_t j = 0; j < p.uMax.size(); ++j)
-    out.push_back({concat("u_max[", j, "]"), p.uMax[j]});
-  out.push_back({"trace_order", p.traceOrder == TraceUpdateOrder::AfterValueUpdate ? 0.0 : 1.0});
+  std::vector<NamedValue> out{{"gamma", p.critic.gamma},
+                              {"alpha", p.actor.alpha},
+                              {"beta", p.critic.beta},
+                              {"lambda", p.critic.lambda},
+                              {"dt", p.dt}};
+  for (std::size_t j = 0; j < p.actor.uMax.size(); ++j)
+    out.push_back({concat("u_max[", j, "]"), p.actor.uMax[j]});
+  out.push_back(
+      {"trace_order", p.critic.traceOrder == TraceUpdateOrder::AfterValueUpdate ? 0.0 : 1.0});
   out.push_back({"actor_network.max_units", double(agent.actorNetwork().params().maxUnits)});
   out.push_back(
       {"actor_network.initial_capacity", double(agent.actorNetwork().params().initialCapacity)});

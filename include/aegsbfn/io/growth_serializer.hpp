@@ -95,7 +95,7 @@ struct GrowthCodec<AeGsbfnGrowth> {
     out.push_back({concat(prefix, ".eta"), p.eta});
     out.push_back({concat(prefix, ".xi_max"), p.xiMax});
     out.push_back({concat(prefix, ".t_erase"), p.tErase});
-    out.push_back({concat(prefix, ".dt"), p.dt});
+    out.push_back({concat(prefix, ".dt"), g.dt()});
   }
   static void write(ByteWriter& w, const AeGsbfnGrowth& g) {
     w.i64(g.state().stepsSinceElimination);

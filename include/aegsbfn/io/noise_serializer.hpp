@@ -72,7 +72,7 @@ struct NoiseCodec<LowPassNoise> {
   static void parameters(const LowPassNoise& n, std::vector<NamedValue>& out) {
     out.push_back({"noise.sigma", n.params().sigma});
     out.push_back({"noise.tau", n.params().tau});
-    out.push_back({"noise.dt", n.params().dt});
+    out.push_back({"noise.dt", n.dt()});
   }
   static std::optional<std::string> firstNonFinite(const LowPassNoise& n) {
     const auto& f = n.state().filter;

@@ -31,6 +31,10 @@
 // the persistent part: restore it into a freshly constructed agent (same
 // Params, network shapes and policy parameters) and call beginTrial().
 //
+// The agent builds its growth and noise policies from their parameters and
+// its own dt (core/policy_params.hpp), so every part runs on one control
+// period.
+//
 // Thread safety: not thread-safe; one agent per thread. greedyAction() and
 // value() use private scratch buffers and are therefore non-const.
 #pragma once
@@ -44,6 +48,7 @@
 #include <Eigen/Core>
 
 #include "aegsbfn/core/error.hpp"
+#include "aegsbfn/core/policy_params.hpp"
 #include "aegsbfn/core/random.hpp"
 #include "aegsbfn/core/types.hpp"
 #include "aegsbfn/growth/a_gsbfn.hpp"
@@ -96,37 +101,45 @@ class ActorCritic {
   static_assert(NoisePolicy<Noise, ActionVector>,
                 "ActorCritic: Noise must satisfy NoisePolicy<Noise, ActionVector>");
 
-  /// Builds an agent from its parts. Everything is validated before any part
-  /// is kept, and every problem is reported in one std::invalid_argument.
+  using ActorGrowthParams = PolicyParams<ActorGrowth>;
+  using CriticGrowthParams = PolicyParams<CriticGrowth>;
+  using NoiseParams = PolicyParams<Noise>;
+
+  /// Builds an agent from its parts; the policies are built here from their
+  /// parameters and params.dt. Throws std::invalid_argument listing every
+  /// problem of params (and the networks), else a policy's own message.
   /// @param params hyper-parameters (paper defaults).
   /// @param actorNetwork the policy network, ActionDim outputs (may hold units).
   /// @param criticNetwork the value network (same state dimension).
-  /// @param actorGrowth, criticGrowth growth policies; a policy whose params()
-  ///        has a dt must use params.dt.
-  /// @param noise exploration noise; same dt rule.
+  /// @param actorGrowth, criticGrowth the growth policies' parameters.
+  /// @param noise the exploration noise's parameters.
   /// @param rng the agent's random stream (every draw of n(t) comes from it).
   ActorCritic(Params params, ActorNetwork actorNetwork, CriticNetwork criticNetwork,
-              ActorGrowth actorGrowth, CriticGrowth criticGrowth, Noise noise, RandomStream rng)
-      : params_(validated(std::move(params), actorNetwork, criticNetwork, actorGrowth, criticGrowth,
-                          noise)),
-        actor_(std::move(actorNetwork), std::move(actorGrowth), params_.actor()),
-        critic_(std::move(criticNetwork), std::move(criticGrowth), params_.critic()),
-        noise_(std::move(noise)),
+              const ActorGrowthParams& actorGrowth, const CriticGrowthParams& criticGrowth,
+              const NoiseParams& noise, RandomStream rng)
+      : params_(validated(std::move(params), actorNetwork, criticNetwork)),
+        actor_(std::move(actorNetwork), makePolicy<ActorGrowth>(actorGrowth, params_.dt),
+               params_.actor, params_.critic.gamma),
+        critic_(std::move(criticNetwork), makePolicy<CriticGrowth>(criticGrowth, params_.dt),
+                params_.critic),
+        noise_(makePolicy<Noise>(noise, params_.dt)),
         rng_(rng),
         noiseBuffer_(ActionVector::Zero(actor_.actionDim())) {}
 
   /// The usual start: both networks empty (their growth policies allocate
-  /// the units), the policies given (default: each policy's defaults, the
-  /// paper's stand-up values), the agent's stream RandomStream(seed). For a
-  /// fixed ActionDim; otherwise give the networks to the constructor above.
+  /// the units), the policies' parameters given (default: each policy's
+  /// defaults, the paper's stand-up values), the agent's stream
+  /// RandomStream(seed). For a fixed ActionDim; otherwise give the networks
+  /// to the constructor above.
   /// @param actorShape, criticShape the shape matrices M of eq. 9.
   ActorCritic(Params params, typename ActorNetwork::Shape actorShape,
               typename CriticNetwork::Shape criticShape, std::uint64_t seed,
-              ActorGrowth actorGrowth = ActorGrowth(), CriticGrowth criticGrowth = CriticGrowth(),
-              Noise noise = Noise()) requires(ActionDim > 0)
+              const ActorGrowthParams& actorGrowth = {},
+              const CriticGrowthParams& criticGrowth = {},
+              const NoiseParams& noise = {}) requires(ActionDim > 0)
       : ActorCritic(std::move(params), ActorNetwork(std::move(actorShape)),
-                    CriticNetwork(std::move(criticShape)), std::move(actorGrowth),
-                    std::move(criticGrowth), std::move(noise), RandomStream(seed)) {}
+                    CriticNetwork(std::move(criticShape)), actorGrowth, criticGrowth, noise,
+                    RandomStream(seed)) {}
 
   // ------------------------------------------------------------ the loop
   /// Starts a trial at s0: eligibility traces to 0, growth and noise
@@ -217,18 +230,13 @@ class ActorCritic {
     return critic_.valueAt(s);
   }
 
-  /// Sets ActorCriticParams::actorLambda (the opt-in actor trace, decay
+  /// Sets ActorCriticParams::actor.lambda (the opt-in actor trace, decay
   /// gamma * lambda per step). Call between trials (the trace restarts at
   /// the next beginTrial). Throws std::invalid_argument outside [0, 1] or if
   /// gamma * lambda = 1; nothing changes then.
   void setActorLambda(double lambda) {
-    Params p = params_;
-    p.actorLambda = lambda;
-    ProblemList problems("ActorCritic::setActorLambda");
-    p.validate(problems, actor_.actionDim());
-    problems.throwIfAny();
-    actor_.setTraceDecay(p.actor().traceDecay);
-    params_ = std::move(p);
+    actor_.setLambda(lambda, params_.critic.gamma);
+    params_.actor.lambda = lambda;
   }
 
   // ------------------------------------------------------------ state access
@@ -269,27 +277,13 @@ class ActorCritic {
     return result;
   }
 
-  template <class Policy>
-  static void checkDt(ProblemList& problems, const char* name, const Policy& policy, double dt) {
-    if constexpr (requires { double(policy.params().dt); }) {
-      if (policy.params().dt != dt)
-        problems.add(name, " dt = ", policy.params().dt, " differs from dt = ", dt);
-    }
-  }
-
   static Params validated(Params params, const ActorNetwork& actorNetwork,
-                          const CriticNetwork& criticNetwork, const ActorGrowth& actorGrowth,
-                          const CriticGrowth& criticGrowth, const Noise& noise) {
+                          const CriticNetwork& criticNetwork) {
     ProblemList problems("ActorCritic::Params");
     params.validate(problems, actorNetwork.outDim());
     if (actorNetwork.stateDim() != criticNetwork.stateDim())
       problems.add("actor network state dimension ", actorNetwork.stateDim(),
                    " differs from critic network state dimension ", criticNetwork.stateDim());
-    if (std::isfinite(params.dt) && params.dt > 0.0) {
-      checkDt(problems, "actor growth", actorGrowth, params.dt);
-      checkDt(problems, "critic growth", criticGrowth, params.dt);
-      checkDt(problems, "noise", noise, params.dt);
-    }
     problems.throwIfAny();
     return params;
   }

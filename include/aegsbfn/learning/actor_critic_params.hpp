@@ -1,14 +1,17 @@
 // aegsbfn/learning/actor_critic_params.hpp - the hyper-parameters of the
-// actor-critic learner (paper eqs. 1-7), with the paper's defaults.
+// actor-critic learner (paper eqs. 1-7), composed of its parts' own.
 //
-// Defaults are the values of both experiments of the chapter (§4.1, §4.2):
-// gamma 0.9, alpha 0.1, beta 0.02, lambda 0.6, dt 0.01 s, and the stand-up
-// action bound u_max = pi/36 rad per step. The struct is validated once, when
-// an ActorCritic is built, and every problem is reported in one message.
+//   critic  TdLambdaParams: gamma 0.9, beta 0.02, lambda 0.6 (eqs. 2, 5, 6)
+//   actor   GullapalliParams: alpha 0.1, u_max pi/36 rad per step (eqs. 1, 4)
+//   dt      0.01 s, the control period (eq. 7)
+// Each default is written once, in its part's struct; the values are those of
+// both experiments of the chapter (§4.1, §4.2; u_max is the stand-up's).
+// The learner owns dt and the discount: it hands dt to the policies that
+// count time (growth, noise; core/policy_params.hpp) and gamma to the actor
+// (its opt-in trace decays by gamma * actor.lambda), so no part can hold a
+// value of its own. The struct is validated once, when an ActorCritic is
+// built, and every problem is reported in one message.
 #pragma once
-
-#include <cmath>
-#include <vector>
 
 #include "aegsbfn/core/error.hpp"
 #include "aegsbfn/core/types.hpp"
@@ -18,38 +21,15 @@
 namespace aegsbfn {
 
 struct ActorCriticParams {
-  double gamma = 0.9;   ///< discount per control step (eq. 2), in [0, 1]
-  double alpha = 0.1;   ///< actor learning rate (eq. 4), >= 0
-  double beta = 0.02;   ///< critic learning rate (eq. 5), >= 0
-  double lambda = 0.6;  ///< eligibility-trace decay (eq. 6), in [0, 1]
-  double dt = 0.01;     ///< control period (eq. 7), s, > 0
-  /// u_max_j (eq. 1), action units: one entry for every dimension, or one per
-  /// dimension. Default pi/36 (the stand-up experiment, rad per step).
-  std::vector<double> uMax{3.14159265358979323846 / 36.0};
-  /// Opt-in actor eligibility trace (not in the paper): the actor's trace
-  /// decays by gamma * actorLambda per step (GullapalliParams::traceDecay),
-  /// in [0, 1]; 0 (default): eq. 4 as the paper has it.
-  double actorLambda = 0.0;
-  /// Order of eqs. 5 and 6 within a step (default: the paper's).
-  TraceUpdateOrder traceOrder = TraceUpdateOrder::AfterValueUpdate;
-
-  [[nodiscard]] TdLambdaParams critic() const {
-    return TdLambdaParams{gamma, beta, lambda, traceOrder};
-  }
-  [[nodiscard]] GullapalliParams actor() const {
-    return GullapalliParams{alpha, uMax, gamma * actorLambda};
-  }
+  TdLambdaParams critic;   ///< gamma, beta, lambda, trace order
+  GullapalliParams actor;  ///< alpha, u_max, the opt-in actor trace lambda
+  double dt = 0.01;        ///< control period (eq. 7), s, > 0
 
   /// Adds every problem to the list.
-  /// @param actionDim the actor's action dimension (for uMax).
+  /// @param actionDim the actor's action dimension (for u_max).
   void validate(ProblemList& problems, Index actionDim) const {
-    critic().validate(problems);
-    GullapalliParams a = actor();
-    if (!(actorLambda >= 0.0 && actorLambda <= 1.0)) {
-      problems.add("actorLambda must be in [0, 1], got ", actorLambda);
-      a.traceDecay = 0.0;
-    }
-    a.validate(problems, actionDim);
+    critic.validate(problems);
+    actor.validate(problems, actionDim, critic.gamma);
     problems.requirePositive("dt", dt);
   }
 };

@@ -6,10 +6,12 @@
 //   g(x)   = 2 / (1 + exp(-x)) - 1   ( = tanh(x/2), onto (-1, 1) )
 //   w_ij  <- w_ij + alpha delta(t) n_j(t) b_i(s(t))                    (4)
 //
-// Opt-in (traceDecay > 0; default 0 is eq. 4 as above): an eligibility
-// trace per unit and output (Doya 2000, continuous actor-critic), kept in the
-// network's unit table (eligibility(), N x ActionDim; zeroed at beginTrial):
-//   e_ij  <- traceDecay * e_ij + n_j(t) b_i(s(t))
+// Opt-in (lambda > 0; default 0 is eq. 4 as above): an eligibility trace per
+// unit and output (Doya 2000, continuous actor-critic) that decays by
+// gamma * lambda per step (gamma: the learner's discount, handed to the actor
+// when it is built), kept in the network's unit table (eligibility(),
+// N x ActionDim; zeroed at beginTrial):
+//   e_ij  <- gamma lambda e_ij + n_j(t) b_i(s(t))
 //   w_ij  <- w_ij + alpha delta(t) e_ij
 // so a TD error is also credited to the noise of earlier steps.
 //
@@ -43,14 +45,18 @@ struct GullapalliParams {
   /// u_max_j, the action bound per dimension (action units, e.g. rad per
   /// step): one entry applies to every dimension, else one per dimension.
   std::vector<double> uMax{3.14159265358979323846 / 36.0};
-  /// Decay per step of the actor's eligibility trace, in [0, 1); 0 (default):
-  /// no trace, eq. 4 as the paper has it.
-  double traceDecay = 0.0;
+  /// Opt-in actor eligibility trace (not in the paper), in [0, 1]: the trace
+  /// decays by gamma * lambda per step; 0 (default): no trace, eq. 4 as the
+  /// paper has it.
+  double lambda = 0.0;
 
   /// @param actionDim the actor's number of outputs.
-  void validate(ProblemList& problems, Index actionDim) const {
-    if (!(traceDecay >= 0.0 && traceDecay < 1.0))
-      problems.add("traceDecay must be in [0, 1), got ", traceDecay);
+  /// @param gamma the learner's discount (the trace decays by gamma * lambda < 1).
+  void validate(ProblemList& problems, Index actionDim, double gamma) const {
+    if (!(lambda >= 0.0 && lambda <= 1.0))
+      problems.add("actor lambda must be in [0, 1], got ", lambda);
+    else if (lambda > 0.0 && !(gamma * lambda < 1.0))
+      problems.add("the actor trace decay gamma * lambda must be < 1, got ", gamma * lambda);
     if (!(std::isfinite(alpha) && alpha >= 0.0))
       problems.add("alpha must be finite and >= 0, got ", alpha);
     if (uMax.size() != 1 && Index(uMax.size()) != actionDim)
@@ -81,10 +87,12 @@ class GullapalliActor {
   /// @param network the policy network (may already hold units).
   /// @param growth its growth policy.
   /// @param params validated here; throws std::invalid_argument listing every problem.
-  GullapalliActor(Network network, Growth growth, Params params = {})
+  /// @param gamma the learner's discount per step, for the trace decay gamma * lambda.
+  GullapalliActor(Network network, Growth growth, Params params, double gamma)
       : network_(std::move(network)),
         growth_(std::move(growth)),
-        params_(checked(params, network_.outDim())),
+        params_(checked(params, network_.outDim(), gamma)),
+        traceDecay_(gamma * params_.lambda),
         ws_(network_.makeWorkspace()),
         scratch_(network_.makeWorkspace()),
         state_(StateVector::Zero(network_.stateDim())),
@@ -100,16 +108,19 @@ class GullapalliActor {
 
   /// Trial start: the growth policy's beginTrial; with a trace, e = 0.
   void beginTrial() {
-    if (params_.traceDecay > 0.0) network_.eligibility().setZero();
+    if (traceDecay_ > 0.0) network_.eligibility().setZero();
     growth_.beginTrial(network_);
   }
 
-  /// Sets the trace decay (GullapalliParams::traceDecay); call between
-  /// trials. Throws std::invalid_argument outside [0, 1).
-  void setTraceDecay(double decay) {
+  /// Sets GullapalliParams::lambda (the trace decays by gamma * lambda); call
+  /// between trials. Throws std::invalid_argument outside [0, 1] or if
+  /// gamma * lambda = 1; nothing changes then.
+  /// @param gamma the learner's discount per step.
+  void setLambda(double lambda, double gamma) {
     Params p = params_;
-    p.traceDecay = decay;
-    params_ = checked(p, network_.outDim());
+    p.lambda = lambda;
+    params_ = checked(p, network_.outDim(), gamma);
+    traceDecay_ = gamma * params_.lambda;
   }
 
   /// eq. 1: evaluates the network at s(t) and returns u(t) for noise n(t).
@@ -144,9 +155,9 @@ class GullapalliActor {
     AEGSBFN_ASSERT(ws_.generation() == network_.generation(), "GullapalliActor: stale workspace");
     auto w = network_.weightMatrix();
     const Scalar rate = Scalar(params_.alpha) * delta;
-    if (params_.traceDecay > 0.0) {
+    if (traceDecay_ > 0.0) {
       auto e = network_.eligibility();
-      const Scalar decay = Scalar(params_.traceDecay);
+      const Scalar decay = Scalar(traceDecay_);
       for (Index j = 0; j < w.cols(); ++j) {
         e.col(j) = decay * e.col(j) + noise_(j) * ws_.basis();
         w.col(j) += rate * e.col(j);
@@ -175,6 +186,8 @@ class GullapalliActor {
   [[nodiscard]] Growth& growth() noexcept { return growth_; }
   [[nodiscard]] const Growth& growth() const noexcept { return growth_; }
   [[nodiscard]] const Params& params() const noexcept { return params_; }
+  /// The trace's decay per step, gamma * lambda (0: no trace).
+  [[nodiscard]] double traceDecay() const noexcept { return traceDecay_; }
   /// u_max per dimension.
   [[nodiscard]] const ActionVector& uMax() const noexcept { return uMax_; }
   /// n(t), u(t), s(t) and the evaluation of the last act() (trial-local).
@@ -190,9 +203,9 @@ class GullapalliActor {
     for (Index j = 0; j < out.size(); ++j) out(j) = uMax_(j) * squash(x(j));
   }
 
-  static Params checked(const Params& p, Index actionDim) {
+  static Params checked(const Params& p, Index actionDim, double gamma) {
     ProblemList problems("GullapalliActor::Params");
-    p.validate(problems, actionDim);
+    p.validate(problems, actionDim, gamma);
     problems.throwIfAny();
     return p;
   }
@@ -200,6 +213,7 @@ class GullapalliActor {
   Network network_;
   Growth growth_;
   Params params_;
+  double traceDecay_;
   Workspace ws_;
   Workspace scratch_;
   StateVector state_;

@@ -9,6 +9,8 @@
 // which is the exact discretization of an Ornstein-Uhlenbeck process whose
 // stationary standard deviation is sigma. The filter starts at 0 in each
 // trial (beginTrial); its value is the policy's only state (state()).
+// dt is the learner's control period, handed to the policy when the learner
+// builds it (core/policy_params.hpp).
 //
 // Thread safety: one policy per agent; not shared.
 #pragma once
@@ -31,7 +33,6 @@ class LowPassNoise {
   struct Params {
     double sigma = 0.5;  ///< stationary standard deviation (pre-squash units)
     double tau = 0.1;    ///< filter time constant, s (> 0)
-    double dt = 0.01;    ///< control period, s (must equal the agent's dt)
   };
 
   /// The filter value n(t - dt), one entry per action dimension (trial-local:
@@ -43,20 +44,21 @@ class LowPassNoise {
     }
   };
 
-  LowPassNoise() : LowPassNoise(Params{}) {}
-  explicit LowPassNoise(Params params) : params_(params) {
+  /// @param params validated here; throws std::invalid_argument listing every problem.
+  /// @param dt the learner's control period, s (> 0).
+  LowPassNoise(Params params, double dt) : params_(params), dt_(dt) {
     ProblemList problems("LowPassNoise::Params");
-    validate(params_, problems);
+    validate(params_, dt_, problems);
     problems.throwIfAny();
-    decay_ = std::exp(-params_.dt / params_.tau);
+    decay_ = std::exp(-dt_ / params_.tau);
     drive_ = params_.sigma * std::sqrt(1.0 - decay_ * decay_);
   }
 
-  static void validate(const Params& p, ProblemList& problems) {
+  static void validate(const Params& p, double dt, ProblemList& problems) {
     if (!(std::isfinite(p.sigma) && p.sigma >= 0.0))
       problems.add("sigma must be finite and >= 0, got ", p.sigma);
     problems.requirePositive("tau", p.tau);
-    problems.requirePositive("dt", p.dt);
+    problems.requirePositive("dt", dt);
   }
 
   /// Zeroes the filter (allocates only when the action dimension changes).
@@ -76,6 +78,8 @@ class LowPassNoise {
   }
 
   [[nodiscard]] const Params& params() const noexcept { return params_; }
+  /// The control period, s (the learner's).
+  [[nodiscard]] double dt() const noexcept { return dt_; }
   /// exp(-dt/tau), the filter's per-step decay.
   [[nodiscard]] double decay() const noexcept { return decay_; }
   [[nodiscard]] const State& state() const noexcept { return state_; }
@@ -88,6 +92,7 @@ class LowPassNoise {
 
  private:
   Params params_;
+  double dt_;
   State state_;
   double decay_ = 0.0;
   double drive_ = 0.0;

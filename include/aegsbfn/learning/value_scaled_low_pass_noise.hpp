@@ -40,17 +40,17 @@ namespace aegsbfn {
 class ValueScaledLowPassNoise {
  public:
   struct Params {
-    double sigma = 0.5;     ///< LowPassNoise: stationary sd, pre-squash units
-    double tau = 0.1;       ///< LowPassNoise: filter time constant, s
-    double dt = 0.01;       ///< control period, s
-    double v0 = 0.0;        ///< full noise at or below this value
-    double v1 = 0.0;        ///< noise scaled to minScale at or above (v1 > v0 turns it on)
-    double minScale = 0.0;  ///< the smallest scale, in [0, 1]
+    LowPassNoise::Params lowPass;  ///< the filter: sigma, tau
+    double v0 = 0.0;               ///< full noise at or below this value
+    double v1 = 0.0;               ///< noise scaled to minScale at or above (v1 > v0 turns it on)
+    double minScale = 0.0;         ///< the smallest scale, in [0, 1]
   };
   using State = LowPassNoise::State;
 
-  ValueScaledLowPassNoise() : ValueScaledLowPassNoise(Params{}) {}
-  explicit ValueScaledLowPassNoise(Params p) : params_(checked(p)), lowPass_(lowPassParams(p)) {}
+  /// @param p validated here; throws std::invalid_argument listing every problem.
+  /// @param dt the learner's control period, s (> 0; core/policy_params.hpp).
+  ValueScaledLowPassNoise(Params p, double dt)
+      : params_(checked(p, dt)), lowPass_(params_.lowPass, dt) {}
 
   /// True when v1 > v0 (the value scaling is on).
   [[nodiscard]] bool scaled() const noexcept { return params_.v1 > params_.v0; }
@@ -85,16 +85,15 @@ class ValueScaledLowPassNoise {
 
   [[nodiscard]] const Params& params() const noexcept { return params_; }
   [[nodiscard]] const LowPassNoise& lowPass() const noexcept { return lowPass_; }
+  /// The control period, s (the learner's).
+  [[nodiscard]] double dt() const noexcept { return lowPass_.dt(); }
   [[nodiscard]] const State& state() const noexcept { return lowPass_.state(); }
   void restore(const State& s) { lowPass_.restore(s); }
 
  private:
-  static LowPassNoise::Params lowPassParams(const Params& p) {
-    return LowPassNoise::Params{p.sigma, p.tau, p.dt};
-  }
-  static Params checked(const Params& p) {
+  static Params checked(const Params& p, double dt) {
     ProblemList problems("ValueScaledLowPassNoise::Params");
-    LowPassNoise::validate(lowPassParams(p), problems);
+    LowPassNoise::validate(p.lowPass, dt, problems);
     problems.requireFinite("v0", p.v0);
     problems.requireFinite("v1", p.v1);
     if (!(p.minScale >= 0.0 && p.minScale <= 1.0))
