@@ -17,6 +17,7 @@
 //     TaskType makeTask() const;               // validates the task params
 //     // optional hooks, used when present:
 //     void addFlags(CLI::App&);                // extra flags (e.g. --replay)
+//     void applyFlags(ParameterTable&);        // after the config: flags that set keys
 //     std::optional<int> beforeTraining(Agent&, TaskType&,
 //         const std::optional<std::filesystem::path>& out);  // e.g. a replay
 //         // instead of training: a value is the exit status, nothing is trained
@@ -829,6 +830,7 @@ int runLearningProgram(int argc, char** argv, Setup setup = {}) {
       if (trials) table.setFromText("run.trials", *trials, "--trials");
       if (evalEpisodes) table.setFromText("run.eval", *evalEpisodes, "--eval");
       // The program's own flags that set config keys (through the same parser).
+      if constexpr (requires { setup.applyFlags(table); }) setup.applyFlags(table);
     } catch (const std::runtime_error& e) {
       throw UsageError(e.what());
     }

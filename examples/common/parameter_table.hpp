@@ -22,6 +22,7 @@
 // Thread safety: not thread-safe; used from main() only.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -156,25 +157,32 @@ class ParameterTable {
     for (const auto& [entry, node] : assignments) assign(*entry, node);
   }
 
-  /// The current values as YAML, sections as mappings, in registration order.
+  /// The current values as YAML: each section once, as a mapping, sections in
+  /// the order of their first key's registration, keys in registration order
+  /// (a program may add a key to a section declared before; load() refuses a
+  /// repeated section).
   [[nodiscard]] std::string toYaml() const {
+    auto sectionOf = [](const std::string& name) {
+      const auto dot = name.find('.');
+      return dot == std::string::npos ? std::string() : name.substr(0, dot);
+    };
+    std::vector<std::string> sections;
+    for (const Entry& e : entries_)
+      if (std::find(sections.begin(), sections.end(), sectionOf(e.name)) == sections.end())
+        sections.push_back(sectionOf(e.name));
     YAML::Emitter out;
     out.SetDoublePrecision(17);
     out << YAML::BeginMap;
-    std::string section;
-    for (const Entry& e : entries_) {
-      const auto dot = e.name.find('.');
-      const std::string s = dot == std::string::npos ? "" : e.name.substr(0, dot);
-      const std::string key = dot == std::string::npos ? e.name : e.name.substr(dot + 1);
-      if (s != section) {
-        if (!section.empty()) out << YAML::EndMap;
-        if (!s.empty()) out << YAML::Key << s << YAML::Value << YAML::BeginMap;
-        section = s;
+    for (const std::string& section : sections) {
+      if (!section.empty()) out << YAML::Key << section << YAML::Value << YAML::BeginMap;
+      for (const Entry& e : entries_) {
+        if (sectionOf(e.name) != section) continue;
+        out << YAML::Key << (section.empty() ? e.name : e.name.substr(section.size() + 1))
+            << YAML::Value;
+        emit(out, e.target);
       }
-      out << YAML::Key << key << YAML::Value;
-      emit(out, e.target);
+      if (!section.empty()) out << YAML::EndMap;
     }
-    if (!section.empty()) out << YAML::EndMap;
     out << YAML::EndMap;
     return std::string(out.c_str()) + "\n";
   }

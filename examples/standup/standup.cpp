@@ -31,6 +31,7 @@ namespace {
 
 using aegsbfn::Index;
 using aegsbfn::examples::JsonObject;
+using aegsbfn::examples::ParameterTable;
 using aegsbfn::examples::StandUpClass;
 using aegsbfn::examples::StandUpOutcome;
 using aegsbfn::examples::StandUpTask;
@@ -77,7 +78,8 @@ std::string trajectoryName(std::uint64_t trial) {
 struct StandUpProgram : aegsbfn::examples::StandUpSetup {
   std::optional<aegsbfn::SuccessSettling> settling;
   std::optional<std::ofstream> settleCsv;
-  std::int64_t perturbedEpisodes = 20;
+  std::int64_t perturbedEpisodes = 20;  ///< run.eval_perturbed, --eval-perturbed
+  std::optional<std::string> perturbedFlag;
   Eigen::Vector3d targetLower = Eigen::Vector3d::Zero();  ///< of makeTask()'s task
   Eigen::Vector3d targetUpper = Eigen::Vector3d::Zero();
   std::optional<std::string> replay;
@@ -86,6 +88,17 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
   std::optional<std::uint64_t> firstSuccess;
   std::optional<std::ofstream> trialsCsv;
 
+  void declare(ParameterTable& t) {
+    StandUpSetup::declare(t);
+    t.add("run.eval_perturbed", &perturbedEpisodes,
+          "greedy episodes from perturbed starts (task.perturb_*) after learning and with "
+          "--replay (0: none)");
+    t.atLeast("run.eval_perturbed", 0);
+  }
+  void applyFlags(ParameterTable& t) {
+    if (perturbedFlag) t.setFromText("run.eval_perturbed", *perturbedFlag, "--eval-perturbed");
+  }
+
   void addFlags(CLI::App& app) {
     app.add_option("--replay", replay,
                    "run one greedy trial of this agent checkpoint instead of learning; print the "
@@ -93,10 +106,10 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
         ->check(CLI::ExistingFile);
     app.add_flag("--visualize", visualize,
                  "with --replay: show the trial in the Simbody visualizer");
-    app.add_option("--eval-perturbed", perturbedEpisodes,
+    app.add_option("--eval-perturbed", perturbedFlag,
                    "greedy episodes from perturbed starts after learning (and with --replay), "
-                   "ranges task.perturb_*; their success rate goes into summary.json (0: none)")
-        ->check(CLI::NonNegativeNumber);
+                   "ranges task.perturb_*; their success rate goes into summary.json "
+                   "(run.eval_perturbed; 0: none)");
     app.add_option("--inspect", inspect,
                    "diagnose these agent checkpoints of one run (oldest first) instead of "
                    "learning: one CSV row each on stdout (inspect.csv in --out): the greedy "

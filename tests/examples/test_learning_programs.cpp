@@ -212,6 +212,23 @@ TEST_CASE("ParameterTable: unknown keys and bad values name the key, file and li
   fs::remove(f);
 }
 
+TEST_CASE("ParameterTable: a key added to an earlier section is written into that section",
+          "[programs][config]") {
+  double a = 1.0, b = 2.0, c = 3.0;
+  ParameterTable t;
+  t.add("run.a", &a, "a");
+  t.add("task.b", &b, "b");
+  t.add("run.c", &c, "c");  // e.g. a program's own run.* key after the task's
+  const std::string yaml = t.toYaml();
+  CHECK(yaml == "run:\n  a: 1\n  c: 3\ntask:\n  b: 2\n");
+  const fs::path f = freshDir("sections.yaml");
+  { std::ofstream(f) << yaml; }
+  a = b = c = 0.0;
+  t.load(f.string());  // one run section: no "repeated section"
+  CHECK((a == 1.0 && b == 2.0 && c == 3.0));
+  fs::remove(f);
+}
+
 TEST_CASE("ParameterTable: only an optional list may be empty, and [] round-trips",
           "[programs][config]") {
   std::vector<double> shape{1.0}, range{0.5, 1.5};

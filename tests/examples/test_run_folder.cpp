@@ -541,6 +541,18 @@ TEST_CASE(
              Catch::Contains("model_file[0] = ") && Catch::Contains("hoap1.urdf, size ") &&
                  Catch::Contains("model_file[1] = ") && Catch::Contains("chair.urdf, size "));
   CHECK(summaryWithoutClock(a / "summary.json").count("target_clamps") == 1);
+  // --eval-perturbed sets run.eval_perturbed: part of the identity, read by the
+  // config's number parser
+  CHECK_THAT(readText(a / "run-identity.txt"), Catch::Contains("run.eval_perturbed = 20\n"));
+  const std::string ckpt = (a / "checkpoints" / checkpointName(1)).string();
+  Result r = runProgram(AEGSBFN_STANDUP_EXE,
+                        "--resume " + ckpt + " --out " + a.string() + " --eval-perturbed 3");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Contains("run.eval_perturbed: this invocation has 3"));
+  r = runProgram(AEGSBFN_STANDUP_EXE, "--eval-perturbed -1 --out " + freshDir("standupP").string());
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Contains("--eval-perturbed (run.eval_perturbed): expected a whole "
+                                    "number from 0 to 9223372036854775807, got '-1'"));
   fs::remove_all(a);
   fs::remove(cfg);
 }
