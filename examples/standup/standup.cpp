@@ -7,7 +7,7 @@
 // Extra outputs in --out: trajectory-trial-NNNNN.csv of the first successful
 // trial, of every --trajectory-every-th trial and of the last trial, and
 // trials.csv, one row of diagnostics per trial (StandUpTrialStats and the
-// outcome class; docs/standup.md), cut back and continued on --resume.
+// outcome; docs/standup.md), cut back and continued on --resume.
 // --replay CHECKPOINT runs one greedy trial of a saved agent, prints the
 // outcome, writes the trajectory CSV (--out, default replay.csv) and, with
 // --visualize, shows it in the Simbody visualizer.
@@ -32,8 +32,8 @@ namespace {
 using aegsbfn::Index;
 using aegsbfn::examples::JsonObject;
 using aegsbfn::examples::ParameterTable;
-using aegsbfn::examples::StandUpClass;
 using aegsbfn::examples::StandUpOutcome;
+using aegsbfn::examples::StandUpStatus;
 using aegsbfn::examples::StandUpTask;
 
 /// Header of trials.csv (one row per trial; times in s, angles in rad,
@@ -202,7 +202,7 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
     }
     t.recording()->writeCsv(csv.string());
     std::cout << "replay of " << *replay << " (" << a.counters().trials
-              << " trials learned): " << toString(t.outcome()) << " after "
+              << " trials learned): " << toString(t.status()) << " after "
               << double(t.steps()) * task.dt << " s, return " << total << ", chest height "
               << t.observation().chestHeight << " m; trajectory " << csv.string() << "\n";
     if (perturbedEpisodes > 0) {
@@ -218,7 +218,7 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
     const std::uint64_t trial = s.trial + 1;
     const bool first = s.success.value_or(false) && !firstSuccess;
     if (first) firstSuccess = trial;
-    if (t.trialClass() == StandUpClass::NonFiniteAction) ++nonFiniteTrials;
+    if (t.outcome() == StandUpOutcome::NonFiniteAction) ++nonFiniteTrials;
     if (out) {
       if (trialsCsv) {
         const auto w = a.actorNetwork().weightMatrix();
@@ -266,7 +266,7 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
                          const std::optional<std::filesystem::path>& out) {
     struct Pass {
       std::vector<StandUpTask::State> states;
-      StandUpClass outcome;
+      StandUpOutcome outcome;
       double longestStanding;
     };
     std::vector<Pass> passes;
@@ -274,13 +274,13 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
       aegsbfn::io::loadAgentCheckpoint(file, a);
       Pass p;
       p.states = greedyStates(a, t);
-      p.outcome = t.trialClass();
+      p.outcome = t.outcome();
       p.longestStanding = double(t.trialStats().longestStanding) * task.dt;
       passes.push_back(std::move(p));
     }
     std::size_t ref = passes.size() - 1;
     for (std::size_t k = 0; k < passes.size(); ++k)
-      if (passes[k].outcome == StandUpClass::Stood) {
+      if (passes[k].outcome == StandUpOutcome::Stood) {
         ref = k;
         break;
       }
@@ -416,7 +416,7 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
     char buf[512];
     std::snprintf(
         buf, sizeof buf, "%llu,%s,%lld,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4g,%.6g\n",
-        static_cast<unsigned long long>(trial), toString(t.trialClass()),
+        static_cast<unsigned long long>(trial), toString(t.outcome()),
         static_cast<long long>(t.steps()), d.maxChestHeight,
         d.seatLeftStep < 0 ? -1.0 : seconds(d.seatLeftStep), seconds(d.offSeatSteps),
         seconds(d.longestStanding), d.maxTrunkPitch, d.minTrunkPitch, t.observation().chestHeight,

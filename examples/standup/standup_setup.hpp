@@ -63,7 +63,7 @@ struct StandUpSetup {
   /// greedy episode's after every N trials (logged in settle-greedy.csv).
   std::int64_t settleGreedyEvery = 0;
   /// Perturbed evaluation starts (--eval-perturbed; task.perturb_* keys).
-  StandUpPerturbation perturbation;
+  StandUpPerturbationParams perturbation;
   std::int64_t trajectoryEvery = 500;
   AgentConfig agent = [] {
     AgentConfig c;  // the paper's learner and growth: the library's defaults (u_max pi/36)

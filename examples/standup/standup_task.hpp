@@ -31,11 +31,14 @@
 // its feet alone (feet on the floor, nothing on the seat, no fall) for the
 // last balanceSeconds (2 s) without a break.
 //
-// Per-trial diagnostics (trialStats(), trialClass()): the highest chest, when
-// the seat was left, the time off the seat and on the feet alone, the trunk
-// pitch range, and an outcome class (stood / seated / up but not balanced /
-// fell backward / fell forward / simulation failure / non-finite action), so that progress shows
-// between successes (aegsbfn-standup writes them to trials.csv).
+// Two names for how a trial ends: status() (StandUpStatus) is the task's
+// own state, running or ended and how (fell, stood, timed out, simulation
+// failure, non-finite action); outcome() (StandUpOutcome) is the finer
+// reading of a finished trial that trials.csv records (stood / seated / up
+// but not balanced / fell backward / fell forward / sim_failed /
+// non_finite_action). With trialStats() (the highest chest, when the seat was
+// left, the time off the seat and on the feet alone, the trunk pitch range)
+// it shows progress between successes.
 //
 // Thread safety: one thread per object (the plant is not thread-safe).
 #pragma once
@@ -63,7 +66,7 @@
 namespace aegsbfn::examples {
 
 /// How a stand-up trial is going, or how it ended.
-enum class StandUpOutcome {
+enum class StandUpStatus {
   Running,          ///< not ended yet
   Fell,             ///< terminal: fell (see the file comment)
   Stood,            ///< reached the time limit and success() holds
@@ -72,26 +75,26 @@ enum class StandUpOutcome {
   NonFiniteAction,  ///< the action held a NaN or an infinity (not sent to the plant)
 };
 
-[[nodiscard]] constexpr const char* toString(StandUpOutcome o) noexcept {
+[[nodiscard]] constexpr const char* toString(StandUpStatus o) noexcept {
   switch (o) {
-    case StandUpOutcome::Running:
+    case StandUpStatus::Running:
       return "running";
-    case StandUpOutcome::Fell:
+    case StandUpStatus::Fell:
       return "fell";
-    case StandUpOutcome::Stood:
+    case StandUpStatus::Stood:
       return "stood";
-    case StandUpOutcome::TimedOut:
+    case StandUpStatus::TimedOut:
       return "timed out";
-    case StandUpOutcome::SimFailed:
+    case StandUpStatus::SimFailed:
       return "simulation failure";
-    case StandUpOutcome::NonFiniteAction:
+    case StandUpStatus::NonFiniteAction:
       return "non-finite action";
   }
   return "unknown";
 }
 
-/// The outcome of a finished trial, finer than StandUpOutcome (trials.csv).
-enum class StandUpClass {
+/// How a finished trial ended, finer than StandUpStatus (trials.csv's outcome).
+enum class StandUpOutcome {
   Running,          ///< not ended yet
   Stood,            ///< success()
   Seated,           ///< reached the time limit with something on the seat
@@ -102,23 +105,23 @@ enum class StandUpClass {
   NonFiniteAction,  ///< the action held a NaN or an infinity (not sent to the plant)
 };
 
-[[nodiscard]] constexpr const char* toString(StandUpClass c) noexcept {
+[[nodiscard]] constexpr const char* toString(StandUpOutcome c) noexcept {
   switch (c) {
-    case StandUpClass::Running:
+    case StandUpOutcome::Running:
       return "running";
-    case StandUpClass::Stood:
+    case StandUpOutcome::Stood:
       return "stood";
-    case StandUpClass::Seated:
+    case StandUpOutcome::Seated:
       return "seated";
-    case StandUpClass::Up:
+    case StandUpOutcome::Up:
       return "up";
-    case StandUpClass::FellBackward:
+    case StandUpOutcome::FellBackward:
       return "fell_backward";
-    case StandUpClass::FellForward:
+    case StandUpOutcome::FellForward:
       return "fell_forward";
-    case StandUpClass::SimFailed:
+    case StandUpOutcome::SimFailed:
       return "sim_failed";
-    case StandUpClass::NonFiniteAction:
+    case StandUpOutcome::NonFiniteAction:
       return "non_finite_action";
   }
   return "unknown";
@@ -269,7 +272,7 @@ struct StandUpParams {
 /// start is one posture). Each quantity is drawn uniformly in [-range,
 /// +range] around the base task's value; docs/standup.md gives the ranges
 /// the program uses.
-struct StandUpPerturbation {
+struct StandUpPerturbationParams {
   double jointAngle = 0.03;   ///< rad, on each start angle (hip, knee, ankle), drawn apart
   double seatHeight = 0.003;  ///< m, on the seat height
   double trunkPitch = 0.03;   ///< rad, on the start trunk pitch
@@ -278,7 +281,7 @@ struct StandUpPerturbation {
   double pushSeconds = 0.2;   ///< s
 
   void validate() const {
-    ProblemList p("StandUpPerturbation");
+    ProblemList p("StandUpPerturbationParams");
     for (const auto& [name, v] :
          {std::pair{"joint_angle", jointAngle}, std::pair{"seat_height", seatHeight},
           std::pair{"trunk_pitch", trunkPitch}, std::pair{"push_force", pushForce}})
@@ -301,8 +304,8 @@ struct StandUpPerturbation {
 /// @param base the unperturbed task (its seat_height 0 means the chair
 ///        file's, which is read for the base height).
 [[nodiscard]] inline StandUpParams perturbedStart(const StandUpParams& base,
-                                                  const StandUpPerturbation& p, RandomStream& rng,
-                                                  const Eigen::Vector3d& lower,
+                                                  const StandUpPerturbationParams& p,
+                                                  RandomStream& rng, const Eigen::Vector3d& lower,
                                                   const Eigen::Vector3d& upper) {
   p.validate();
   StandUpParams t = base;
@@ -375,10 +378,10 @@ class StandUpTask {
   }
 
   Transition<State> step(const Action& action) {
-    AEGSBFN_ASSERT(outcome_ == StandUpOutcome::Running, "StandUpTask::step after the trial ended");
+    AEGSBFN_ASSERT(status_ == StandUpStatus::Running, "StandUpTask::step after the trial ended");
     if (!action.allFinite()) {  // std::clamp would pass a NaN on to the targets
       ++steps_;
-      outcome_ = StandUpOutcome::NonFiniteAction;
+      status_ = StandUpStatus::NonFiniteAction;
       Transition<State> tr;
       tr.next = state_;
       tr.reward = params_.fallReward;
@@ -405,7 +408,7 @@ class StandUpTask {
     ++steps_;
     Transition<State> tr;
     if (!st) {
-      outcome_ = StandUpOutcome::SimFailed;
+      status_ = StandUpStatus::SimFailed;
       failure_ = st.detail;
       tr.next = state_;
       tr.reward = params_.fallReward;
@@ -418,7 +421,7 @@ class StandUpTask {
     tr.next = state_;
     noteObservation();
     if (isFall(obs_)) {
-      outcome_ = StandUpOutcome::Fell;
+      status_ = StandUpStatus::Fell;
       tr.reward = params_.fallReward;
       tr.terminal = true;
       return tr;
@@ -428,13 +431,13 @@ class StandUpTask {
     tr.reward = heightReward(obs_.chestHeight);
     if (steps_ >= maxSteps_) {
       tr.truncated = true;
-      outcome_ = standsAtEnd() ? StandUpOutcome::Stood : StandUpOutcome::TimedOut;
+      status_ = standsAtEnd() ? StandUpStatus::Stood : StandUpStatus::TimedOut;
     }
     return tr;
   }
 
   /// The trial that just ended succeeded (see the file comment).
-  [[nodiscard]] bool success() const noexcept { return outcome_ == StandUpOutcome::Stood; }
+  [[nodiscard]] bool success() const noexcept { return status_ == StandUpStatus::Stood; }
   [[nodiscard]] std::string name() const { return "HOAP1-StandUp"; }
 
   /// The reward of a step that does not fall, at chest height y (m).
@@ -477,7 +480,7 @@ class StandUpTask {
   [[nodiscard]] const SagittalObservation& observation() const noexcept { return obs_; }
   [[nodiscard]] const State& state() const noexcept { return state_; }
   [[nodiscard]] const Eigen::Vector3d& targets() const noexcept { return targets_; }
-  [[nodiscard]] StandUpOutcome outcome() const noexcept { return outcome_; }
+  [[nodiscard]] StandUpStatus status() const noexcept { return status_; }
   [[nodiscard]] const std::string& failureMessage() const noexcept { return failure_; }
   /// Control steps of the current trial.
   [[nodiscard]] std::int64_t steps() const noexcept { return steps_; }
@@ -487,23 +490,23 @@ class StandUpTask {
     if (steps_ > 0) s.meanAbsAction = absActionSum_ / (3.0 * double(steps_));
     return s;
   }
-  /// The outcome class of the trial (Running until it ends).
-  [[nodiscard]] StandUpClass trialClass() const noexcept {
-    switch (outcome_) {
-      case StandUpOutcome::Running:
-        return StandUpClass::Running;
-      case StandUpOutcome::Stood:
-        return StandUpClass::Stood;
-      case StandUpOutcome::TimedOut:
-        return obs_.onSeat ? StandUpClass::Seated : StandUpClass::Up;
-      case StandUpOutcome::Fell:
-        return obs_.trunkPitch < 0.0 ? StandUpClass::FellBackward : StandUpClass::FellForward;
-      case StandUpOutcome::SimFailed:
-        return StandUpClass::SimFailed;
-      case StandUpOutcome::NonFiniteAction:
-        return StandUpClass::NonFiniteAction;
+  /// How the trial ended (Running until it ends), from status() and the last observation.
+  [[nodiscard]] StandUpOutcome outcome() const noexcept {
+    switch (status_) {
+      case StandUpStatus::Running:
+        return StandUpOutcome::Running;
+      case StandUpStatus::Stood:
+        return StandUpOutcome::Stood;
+      case StandUpStatus::TimedOut:
+        return obs_.onSeat ? StandUpOutcome::Seated : StandUpOutcome::Up;
+      case StandUpStatus::Fell:
+        return obs_.trunkPitch < 0.0 ? StandUpOutcome::FellBackward : StandUpOutcome::FellForward;
+      case StandUpStatus::SimFailed:
+        return StandUpOutcome::SimFailed;
+      case StandUpStatus::NonFiniteAction:
+        return StandUpOutcome::NonFiniteAction;
     }
-    return StandUpClass::Running;
+    return StandUpOutcome::Running;
   }
   /// Consecutive steps, up to now, standing on the feet alone.
   [[nodiscard]] std::int64_t standingSteps() const noexcept { return standingSteps_; }
@@ -551,7 +554,7 @@ class StandUpTask {
     }
     steps_ = 0;
     standingSteps_ = 0;
-    outcome_ = StandUpOutcome::Running;
+    status_ = StandUpStatus::Running;
     failure_.clear();
     stats_ = StandUpTrialStats{};
     absActionSum_ = 0.0;
@@ -586,7 +589,7 @@ class StandUpTask {
   State state_ = State::Zero();
   std::int64_t maxSteps_ = 0, balanceSteps_ = 0, steps_ = 0, standingSteps_ = 0;
   std::int64_t pushFirstStep_ = 0, pushEndStep_ = 0;
-  StandUpOutcome outcome_ = StandUpOutcome::Running;
+  StandUpStatus status_ = StandUpStatus::Running;
   std::string failure_;
   StandUpTrialStats stats_;
   double absActionSum_ = 0.0;

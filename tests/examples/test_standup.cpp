@@ -3,7 +3,7 @@
 // action clipping and target clamping, reward values, fall and success
 // detection on scripted motions (the plant test's stand-up script succeeds,
 // a backward and a forward fall and a sag onto the seat fail), standing
-// still, the per-trial diagnostics (trialStats, trialClass) on those
+// still, the per-trial diagnostics (trialStats, outcome) on those
 // motions, the run outputs (trials.csv too) and --resume.
 #include <catch2/catch.hpp>
 
@@ -156,7 +156,7 @@ TEST_CASE("StandUpTask: actions are clipped to u_max and targets to the joint li
   // The hip target starts 0.44 rad above its lower limit: 10 steps of -u_max reach it.
   task.reset(rng);
   const std::uint64_t clamps = task.targetClamps();
-  for (int k = 0; k < 10 && task.outcome() == StandUpOutcome::Running; ++k)
+  for (int k = 0; k < 10 && task.status() == StandUpStatus::Running; ++k)
     task.step(StandUpTask::Action(-uMax, 0.0, 0.0));
   CHECK(task.targets()[0] == task.targetLower()[0]);
   CHECK(task.targetClamps() > clamps);
@@ -185,9 +185,9 @@ TEST_CASE("StandUpTask: a non-finite action ends the trial before it reaches the
     CHECK_FALSE(tr.truncated);
     CHECK(tr.reward == task.params().fallReward);
     CHECK(tr.next == state);
+    CHECK(task.status() == StandUpStatus::NonFiniteAction);
     CHECK(task.outcome() == StandUpOutcome::NonFiniteAction);
-    CHECK(task.trialClass() == StandUpClass::NonFiniteAction);
-    CHECK(std::string(toString(task.trialClass())) == "non_finite_action");
+    CHECK(std::string(toString(task.outcome())) == "non_finite_action");
     CHECK_FALSE(task.success());
     CHECK(task.steps() == 6);
     CHECK(task.targets() == targets);    // no target moved
@@ -199,7 +199,7 @@ TEST_CASE("StandUpTask: a non-finite action ends the trial before it reaches the
   }
   // The next trial runs as any other.
   task.reset(rng);
-  CHECK(task.outcome() == StandUpOutcome::Running);
+  CHECK(task.status() == StandUpStatus::Running);
   CHECK_FALSE(task.step(StandUpTask::Action(0.01, 0.0, 0.0)).terminal);
   CHECK(task.plant().time() > 0.0);
 }
@@ -242,10 +242,10 @@ TEST_CASE("StandUpTask: a scripted fast extension falls backwards (failure)", "[
   INFO("ended after " << task.steps() << " steps, pitch " << task.observation().trunkPitch);
   CHECK(tr.terminal);
   CHECK(tr.reward == -20.0);
-  CHECK(task.outcome() == StandUpOutcome::Fell);
+  CHECK(task.status() == StandUpStatus::Fell);
   CHECK(task.observation().trunkPitch < 0.0);
   CHECK_FALSE(task.success());
-  CHECK(task.trialClass() == StandUpClass::FellBackward);
+  CHECK(task.outcome() == StandUpOutcome::FellBackward);
   CHECK(task.trialStats().minTrunkPitch <= task.observation().trunkPitch);
   CHECK(task.trialStats().longestStanding < 200);
   CHECK(task.trialStats().meanAbsAction == Approx(absSum / (3.0 * double(task.steps()))));
@@ -255,7 +255,7 @@ TEST_CASE("StandUpTask: the scripted stand-up, as clipped actions, succeeds", "[
   StandUpTask& task = seatedTask();
   RandomStream rng(1);
   task.reset(rng);
-  CHECK(task.trialClass() == StandUpClass::Running);
+  CHECK(task.outcome() == StandUpOutcome::Running);
   const double seatedChest = task.observation().chestHeight;
   const Eigen::Vector3d seated = task.targets();
   Transition<StandUpTask::State> tr;
@@ -274,19 +274,19 @@ TEST_CASE("StandUpTask: the scripted stand-up, as clipped actions, succeeds", "[
     }
   }
   const SagittalObservation& o = task.observation();
-  INFO("ended after " << task.steps() << " steps (" << toString(task.outcome()) << "): chest "
+  INFO("ended after " << task.steps() << " steps (" << toString(task.status()) << "): chest "
                       << o.chestHeight << " pitch " << o.trunkPitch << ", standing for "
                       << task.standingSteps() << " steps, largest action " << largest);
   CHECK(largest < std::numbers::pi / 36);  // the script needs no clipping
   CHECK(tr.truncated);
   CHECK_FALSE(tr.terminal);
-  CHECK(task.outcome() == StandUpOutcome::Stood);
+  CHECK(task.status() == StandUpStatus::Stood);
   CHECK(task.success());
   CHECK(task.standingSteps() >= 200);
   CHECK(std::abs(o.chestHeight - 0.35) <= 0.02);
   // the diagnostics follow the observations step by step
   const StandUpTrialStats& d = task.trialStats();
-  CHECK(task.trialClass() == StandUpClass::Stood);
+  CHECK(task.outcome() == StandUpOutcome::Stood);
   CHECK(d.maxChestHeight == highest);
   CHECK(d.maxChestHeight > seatedChest + 0.05);
   CHECK(d.maxTrunkPitch == leanest);
@@ -335,13 +335,13 @@ TEST_CASE("StandUpTask: the leaned seated start sits still, and extending from i
   CHECK(task.observation().trunkPitch > 0.4);  // leaned forward
   Transition<StandUpTask::State> tr;
   while (!(tr.terminal || tr.truncated)) tr = task.step(StandUpTask::Action::Zero());
-  CHECK(task.trialClass() == StandUpClass::Seated);
+  CHECK(task.outcome() == StandUpOutcome::Seated);
   CHECK(task.trialStats().seatLeftStep == -1);
 
   task.reset(rng);
   const Eigen::Vector3d lean = task.targets();  // a copy: the targets move
   extendFrom(task, lean, 0.5, 2.0);
-  INFO("outcome " << toString(task.trialClass()) << ", chest " << task.observation().chestHeight);
+  INFO("outcome " << toString(task.outcome()) << ", chest " << task.observation().chestHeight);
   CHECK(task.success());
 }
 
@@ -372,14 +372,13 @@ TEST_CASE(
     onSeat += task.observation().onSeat;
   }
   CHECK(onSeat == 1000);
-  CHECK(task.trialClass() == StandUpClass::Seated);
+  CHECK(task.outcome() == StandUpOutcome::Seated);
   CHECK_FALSE(task.success());
 
   task.reset(rng);
   const Eigen::Vector3d lean = task.targets();
   extendFrom(task, lean, 0.5, 2.0);
-  INFO("extension: " << toString(task.trialClass()) << ", chest "
-                     << task.observation().chestHeight);
+  INFO("extension: " << toString(task.outcome()) << ", chest " << task.observation().chestHeight);
   CHECK(task.success());
 
   // After the scripted rise (3 s), every target pushed towards extension at
@@ -395,7 +394,7 @@ TEST_CASE(
                  : StandUpTask::Action(uMax, -uMax, uMax);
     tr = task.step(u);
   }
-  INFO("pushed: " << toString(task.trialClass()) << ", targets " << task.targets().transpose());
+  INFO("pushed: " << toString(task.outcome()) << ", targets " << task.targets().transpose());
   CHECK(task.targets().isApprox(Eigen::Vector3d(0.0, 0.0, -0.04)));
   CHECK(task.success());
 }
@@ -430,7 +429,7 @@ TEST_CASE("StandUpTask: without a start target offset the stiff-servo robot hove
     seatSteps += task.observation().onSeat;
   }
   CHECK(seatSteps < 10);  // against 1000 of 1000 with the offset
-  CHECK(task.trialClass() == StandUpClass::Up);
+  CHECK(task.outcome() == StandUpOutcome::Up);
   CHECK_FALSE(task.success());  // the crouch is no stand
   CHECK(task.observation().chestHeight < 0.26);
 
@@ -459,11 +458,11 @@ TEST_CASE("StandUpTask: extending from a deep crouch with the feet far back fall
       const double a = std::min(0.01 * double(task.steps() + 1), 1.0);
       tr = task.step(StandUpTask::Action((1.0 - a) * seated + a * crouch - task.targets()));
     }
-    REQUIRE(task.outcome() == StandUpOutcome::Running);
+    REQUIRE(task.status() == StandUpStatus::Running);
     REQUIRE(task.observation().onSeat);  // the crouch itself is seated
     extendFrom(task, crouch, 2.0, extend);
-    INFO("extension over " << extend << " s: " << toString(task.trialClass()));
-    CHECK(task.trialClass() == StandUpClass::FellForward);
+    INFO("extension over " << extend << " s: " << toString(task.outcome()));
+    CHECK(task.outcome() == StandUpOutcome::FellForward);
   }
 }
 
@@ -484,11 +483,11 @@ TEST_CASE("StandUpTask: the scripted stand-up followed by a deep bow falls forwa
   INFO("ended after " << task.steps() << " steps, pitch " << task.observation().trunkPitch);
   CHECK(tr.terminal);
   CHECK(tr.reward == -20.0);
-  CHECK(task.outcome() == StandUpOutcome::Fell);
+  CHECK(task.status() == StandUpStatus::Fell);
   CHECK(task.steps() > 400);
   CHECK(task.observation().trunkPitch > 0.0);
   CHECK_FALSE(task.success());
-  CHECK(task.trialClass() == StandUpClass::FellForward);
+  CHECK(task.outcome() == StandUpOutcome::FellForward);
   CHECK(task.trialStats().seatLeftStep > 0);
   CHECK(task.trialStats().longestStanding >= 100);  // stood about a second before the bow
   CHECK(task.trialStats().maxTrunkPitch >= task.observation().trunkPitch);
@@ -511,14 +510,13 @@ TEST_CASE("StandUpTask: standing still for the whole trial succeeds", "[standup]
   for (int k = 0; k < 1001 && !(tr.terminal || tr.truncated); ++k)
     tr = standing.step(StandUpTask::Action::Zero());
   INFO("chest " << standing.observation().chestHeight << " pitch "
-                << standing.observation().trunkPitch << " outcome "
-                << toString(standing.outcome()));
+                << standing.observation().trunkPitch << " outcome " << toString(standing.status()));
   CHECK(tr.truncated);
   CHECK(standing.steps() == 1000);
   CHECK(standing.standingSteps() == 1000);
   CHECK(std::abs(tr.reward) < 0.02);
   CHECK(standing.success());
-  CHECK(standing.trialClass() == StandUpClass::Stood);
+  CHECK(standing.outcome() == StandUpOutcome::Stood);
   CHECK(standing.trialStats().seatLeftStep == 1);  // never on the seat
   CHECK(standing.trialStats().offSeatSteps == 1000);
   CHECK(standing.trialStats().longestStanding == 1000);
@@ -539,10 +537,10 @@ TEST_CASE("StandUpTask: a standing robot that sags back onto the seat does not s
   INFO("after " << sagging.steps() << " steps: chest " << sagging.observation().chestHeight
                 << " pitch " << sagging.observation().trunkPitch);
   CHECK(tr.terminal);
-  CHECK(sagging.outcome() == StandUpOutcome::Fell);
+  CHECK(sagging.status() == StandUpStatus::Fell);
   CHECK(sagging.observation().trunkPitch < 0.0);
   CHECK_FALSE(sagging.success());
-  CHECK(sagging.trialClass() == StandUpClass::FellBackward);
+  CHECK(sagging.outcome() == StandUpOutcome::FellBackward);
 }
 
 TEST_CASE("StandUpTask: sitting still for the whole trial times out without success", "[standup]") {
@@ -553,9 +551,9 @@ TEST_CASE("StandUpTask: sitting still for the whole trial times out without succ
   tr = {};
   while (!(tr.terminal || tr.truncated)) tr = seated.step(StandUpTask::Action::Zero());
   CHECK(tr.truncated);
-  CHECK(seated.outcome() == StandUpOutcome::TimedOut);
+  CHECK(seated.status() == StandUpStatus::TimedOut);
   CHECK_FALSE(seated.success());
-  CHECK(seated.trialClass() == StandUpClass::Seated);
+  CHECK(seated.outcome() == StandUpOutcome::Seated);
   CHECK(seated.trialStats().seatLeftStep == -1);
   CHECK(seated.trialStats().offSeatSteps == 0);
   CHECK(seated.trialStats().longestStanding == 0);
@@ -648,7 +646,7 @@ TEST_CASE("StandUpTask: stiffer servos sag less under the body's weight", "[stan
     RandomStream rng(1);
     task.reset(rng);
     for (int k = 0; k < 100; ++k) task.step(StandUpTask::Action::Zero());
-    REQUIRE(task.outcome() == StandUpOutcome::Running);
+    REQUIRE(task.status() == StandUpStatus::Running);
     return Eigen::Vector3d(task.state()[0] - task.targets()[0], task.state()[2] - task.targets()[1],
                            task.state()[4] - task.targets()[2]);
   };
@@ -676,17 +674,17 @@ TEST_CASE("StandUpTask: the foot, not the servo stiffness, sets which still stan
     task.reset(rng);
     Transition<StandUpTask::State> tr;
     while (!(tr.terminal || tr.truncated)) tr = task.step(StandUpTask::Action::Zero());
-    return task.trialClass();
+    return task.outcome();
   };
   for (const auto& [kp, kd] : {std::pair{40.0, 1.0}, std::pair{100.0, 1.0}}) {
     INFO("kp " << kp);
-    CHECK(outcome(-0.10, kp, kd) == StandUpClass::Stood);
-    CHECK(outcome(0.0, kp, kd) == StandUpClass::Stood);
-    CHECK(outcome(-0.12, kp, kd) == StandUpClass::FellForward);
+    CHECK(outcome(-0.10, kp, kd) == StandUpOutcome::Stood);
+    CHECK(outcome(0.0, kp, kd) == StandUpOutcome::Stood);
+    CHECK(outcome(-0.12, kp, kd) == StandUpOutcome::FellForward);
   }
-  CHECK(outcome(0.02, 40.0, 1.0) == StandUpClass::FellBackward);
-  CHECK(outcome(0.02, 100.0, 1.0) == StandUpClass::Stood);
-  CHECK(outcome(0.04, 100.0, 1.0) == StandUpClass::FellBackward);
+  CHECK(outcome(0.02, 40.0, 1.0) == StandUpOutcome::FellBackward);
+  CHECK(outcome(0.02, 100.0, 1.0) == StandUpOutcome::Stood);
+  CHECK(outcome(0.04, 100.0, 1.0) == StandUpOutcome::FellBackward);
 }
 
 TEST_CASE("StandUpTask: bad parameters are listed in one message", "[standup]") {
@@ -934,7 +932,7 @@ TEST_CASE("perturbedStart: every quantity drawn within its range, zero ranges ke
           "[standup]") {
   const StandUpParams base = standUpExperimentParams();
   const Eigen::Vector3d lo(-2.1, 0.0, -1.0), hi(0.0, 2.094395, -0.04);
-  StandUpPerturbation p;
+  StandUpPerturbationParams p;
   p.jointAngle = 0.03;
   p.seatHeight = 0.003;
   p.trunkPitch = 0.02;
@@ -964,7 +962,7 @@ TEST_CASE("perturbedStart: every quantity drawn within its range, zero ranges ke
     CHECK(t.startAngles[1] + base.startTargetOffset[1] <= hi[1]);
   }
 
-  StandUpPerturbation none;
+  StandUpPerturbationParams none;
   none.jointAngle = none.seatHeight = none.trunkPitch = none.pushForce = 0.0;
   const StandUpParams same = perturbedStart(base, none, rng, lo, hi);
   CHECK(same.startAngles == base.startAngles);
@@ -972,7 +970,7 @@ TEST_CASE("perturbedStart: every quantity drawn within its range, zero ranges ke
   CHECK(same.startTrunkPitch == base.startTrunkPitch);
   CHECK(same.pushForce == 0.0);
 
-  StandUpPerturbation bad;
+  StandUpPerturbationParams bad;
   bad.jointAngle = -0.1;
   bad.pushSeconds = std::nan("");
   CHECK_THROWS_WITH(perturbedStart(base, bad, rng, lo, hi),
