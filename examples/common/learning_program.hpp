@@ -805,8 +805,9 @@ int runLearningProgram(int argc, char** argv, Setup setup = {}) {
     app.add_option("--resume", ckpt.resume,
                    "continue the run in --out from this checkpoint of it; without --config the "
                    "parameters are read from OUT/config.yaml; any difference from the run's "
-                   "(OUT/run-identity.txt) is refused; --trials counts the whole run")
-        ->check(CLI::ExistingFile);
+                   "(OUT/run-identity.txt) is refused; --trials counts the whole run; "
+                   "'latest': the newest numbered checkpoint in OUT/checkpoints that validates")
+        ->check(CLI::IsMember({"latest"}) | CLI::ExistingFile);
     app.add_flag("--extend-trials", ckpt.extendTrials,
                  "with --resume: allow a --trials other than the run's (not below the "
                  "checkpoint's trial); config.yaml and run-identity.txt get the new value");
@@ -817,6 +818,23 @@ int runLearningProgram(int argc, char** argv, Setup setup = {}) {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
       return app.exit(e) == 0 ? 0 : 2;
+    }
+    if (ckpt.resume && *ckpt.resume == "latest") {
+      if (!outDir || outDir->empty())
+        throw UsageError("--resume latest needs --out, the run folder whose checkpoints it reads");
+      const std::filesystem::path dir = std::filesystem::path(*outDir) / "checkpoints";
+      std::vector<std::string> rejected;
+      const auto found =
+          io::findLatestValidCheckpoint(dir, io::validateCheckpointContainer, &rejected);
+      if (!found) {
+        std::string why = "--resume latest: no numbered checkpoint in " + dir.string();
+        why += rejected.empty() ? "" : " validates:";
+        for (const std::string& r : rejected) why += "\n  " + r;
+        throw UsageError(why);
+      }
+      for (const std::string& r : rejected)
+        std::cerr << Setup::program << ": --resume latest: skipped " << r << "\n";
+      ckpt.resume = found->string();
     }
 
     try {

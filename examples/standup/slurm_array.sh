@@ -22,13 +22,13 @@ build="${AEGSBFN_BUILD:-build}"
 runs="${AEGSBFN_RUNS:-runs/standup}"
 dir="$(printf '%s/%s/seed-%03d' "$runs" "$method" "$seed")"
 mkdir -p "$(dirname "$dir")"
-latest="$(ls "$dir"/checkpoints/checkpoint-*.aegc 2>/dev/null | sort | tail -n 1 || true)"
 if [ -f "$dir/summary.json" ]; then
   echo "$dir is done"; exit 0
-elif [ -n "$latest" ]; then
-  # A requeued job continues from its newest checkpoint.
+elif compgen -G "$dir/checkpoints/checkpoint-[0-9]*.aegc" > /dev/null; then
+  # A requeued job continues from its newest checkpoint that validates
+  # (damaged ones are skipped and named; checkpoint-best.aegc is never taken).
   exec "$build/examples/standup/aegsbfn-standup" --growth "$method" --seed "$seed" --out "$dir" \
-    --config "$dir/config.yaml" --resume "$latest" --checkpoint-every 100 "$@"
+    --config "$dir/config.yaml" --resume latest --checkpoint-every 100 "$@"
 else
   rm -rf "$dir"
   exec "$build/examples/standup/aegsbfn-standup" --growth "$method" --seed "$seed" --out "$dir" \

@@ -326,6 +326,48 @@ TEST_CASE(
   checkResumeFromEveryCheckpoint(AEGSBFN_PENDULUM_EXE, "--seed 4 --eval 2", 5, "pendulum");
 }
 
+TEST_CASE(
+    "aegsbfn-pendulum: --resume latest takes the newest numbered checkpoint that validates, "
+    "skipping a damaged one and the best one",
+    "[programs][run-folder]") {
+  const std::string exe = AEGSBFN_PENDULUM_EXE;
+  const fs::path straight = freshDir("latest-straight");
+  REQUIRE(runProgram(exe,
+                     "--seed 5 --trials 6 --eval 1 --checkpoint-every 2 --eval-every 2 "
+                     "--out " +
+                         straight.string())
+              .status == 0);
+  REQUIRE(fs::exists(straight / "checkpoints" / "checkpoint-best.aegc"));
+  const RunOutputs want = outputsOf(straight);
+  // killed after trial 5: checkpoint 6 not yet written, checkpoint 4 damaged
+  const fs::path copy = freshDir("latest-at-5");
+  folderAtTrial(straight, copy, 5);
+  fs::remove(copy / "checkpoints" / checkpointName(6));
+  {
+    std::fstream f(copy / "checkpoints" / checkpointName(4),
+                   std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(40);
+    f.put('\x5a');
+  }
+  Result r = runProgram(exe, "--resume latest --eval-every 2 --out " + copy.string());
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.err,
+             Catch::Contains("--resume latest: skipped ") && Catch::Contains(checkpointName(4)));
+  CHECK(outputsOf(copy) == want);  // resumed from checkpoint 2
+  // nothing to resume from, and no folder named
+  const fs::path empty = freshDir("latest-empty");
+  fs::create_directories(empty / "checkpoints");
+  r = runProgram(exe, "--resume latest --out " + empty.string());
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Contains("--resume latest: no numbered checkpoint in " +
+                                    (empty / "checkpoints").string()));
+  r = runProgram(exe, "--resume latest");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Contains("--resume latest needs --out"));
+  for (const auto& p : {straight, copy, empty}) fs::remove_all(p);
+}
+
 /// Waits (up to 60 s) until a file exists.
 static bool waitFor(const fs::path& file) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
