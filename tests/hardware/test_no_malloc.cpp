@@ -2,22 +2,15 @@
 // LoopbackJoints) allocates no heap memory after warm-up, on the write path
 // and on the hold path.
 //
-// Two detectors: Eigen's EIGEN_RUNTIME_NO_MALLOC check, turned into an
-// exception here (eigen_assert is redefined before Eigen is included, and the
-// target is built with -UNDEBUG), and a replaced global operator new that
-// counts calls while the periods run (std containers and strings).
+// Both detectors of heap_probe.hpp (Eigen's EIGEN_RUNTIME_NO_MALLOC check
+// and a counting operator new) are armed while the periods run.
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#define eigen_assert(x)                                             \
-  do {                                                              \
-    if (!(x)) throw std::runtime_error("eigen_assert failed: " #x); \
-  } while (false)
+#include "heap_probe.hpp"  // first: it redefines eigen_assert before Eigen
 
 #include <catch2/catch.hpp>
 
@@ -25,44 +18,7 @@
 #include "aegsbfn/hardware/loopback_joints.hpp"
 #include "aegsbfn/hardware/safety_guard.hpp"
 
-#ifndef EIGEN_RUNTIME_NO_MALLOC
-#error "this test must be compiled with EIGEN_RUNTIME_NO_MALLOC"
-#endif
-
-namespace {
-bool countNews = false;
-long news = 0;
-}  // namespace
-
-// Left out under AddressSanitizer (its new/delete pairing check would flag the
-// replacement's free() of blocks allocated elsewhere); Eigen's check still runs.
-#if defined(__SANITIZE_ADDRESS__)
-#define AEGSBFN_TEST_COUNT_NEW 0
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define AEGSBFN_TEST_COUNT_NEW 0
-#endif
-#endif
-#ifndef AEGSBFN_TEST_COUNT_NEW
-#define AEGSBFN_TEST_COUNT_NEW 1
-#endif
-
-#if AEGSBFN_TEST_COUNT_NEW
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-void* operator new(std::size_t n) {
-  if (countNews) ++news;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-#endif
+using aegsbfn::test::heapCallsDuring;
 
 TEST_CASE("S16: the guarded control period allocates nothing after warm-up (20 joints)",
           "[hardware][loop][S16]") {
@@ -93,32 +49,29 @@ TEST_CASE("S16: the guarded control period allocates nothing after warm-up (20 j
   for (int j = 0; j < 400; ++j) loop.runPeriod(policy, advance);
   REQUIRE(guard.mode() == aegsbfn::GuardMode::Running);
 
-  news = 0;
-  countNews = true;
-  Eigen::internal::set_is_malloc_allowed(false);
   bool threw = false;
+  long calls = -1;
   try {
-    for (int j = 0; j < 10000; ++j) loop.runPeriod(policy, advance);
+    calls = heapCallsDuring([&] {
+      for (int j = 0; j < 10000; ++j) loop.runPeriod(policy, advance);
+    });
   } catch (const std::exception&) {
     threw = true;
   }
-  Eigen::internal::set_is_malloc_allowed(true);
-  countNews = false;
   CHECK_FALSE(threw);
-  CHECK(news == 0);
+  CHECK(calls == 0);
   CHECK(guard.mode() == aegsbfn::GuardMode::Running);
   CHECK(guard.counters().staleCommands > 100);
   CHECK(loop.stats().periods == 10400);
 
   // The detectors work: a period that resizes a vector is caught.
-  countNews = true;
-  Eigen::internal::set_is_malloc_allowed(false);
-  CHECK_THROWS(Eigen::VectorXd(n + 1).setZero());
-  Eigen::internal::set_is_malloc_allowed(true);
-  std::vector<int>* v = new std::vector<int>(3);
-  countNews = false;
+  CHECK_THROWS(heapCallsDuring([&] { Eigen::VectorXd(n + 1).setZero(); }));
+  std::vector<int>* v = nullptr;
+  const long vectorCalls = heapCallsDuring([&] { v = new std::vector<int>(3); });
   delete v;
 #if AEGSBFN_TEST_COUNT_NEW
-  CHECK(news >= 1);
+  CHECK(vectorCalls >= 1);
+#else
+  CHECK(vectorCalls == 0);
 #endif
 }

@@ -1,19 +1,11 @@
 // act + learn on fixed dimensions allocates no heap memory unless a unit is
 // added beyond the reserved capacity (docs/learning.md).
 //
-// Two detectors: Eigen's EIGEN_RUNTIME_NO_MALLOC check, turned into an
-// exception here (eigen_assert is redefined before Eigen is included, and the
-// target is built with -UNDEBUG), and a global operator new that counts
-// calls while a step runs (catches std containers and strings).
-#include <cstdlib>
-#include <new>
-#include <stdexcept>
+// Both detectors of heap_probe.hpp (Eigen's EIGEN_RUNTIME_NO_MALLOC check
+// and a counting operator new) are armed while a step runs.
 #include <vector>
 
-#define eigen_assert(x)                                             \
-  do {                                                              \
-    if (!(x)) throw std::runtime_error("eigen_assert failed: " #x); \
-  } while (false)
+#include "heap_probe.hpp"  // first: it redefines eigen_assert before Eigen
 
 #include <catch2/catch.hpp>
 
@@ -26,69 +18,10 @@
 #include "aegsbfn/learning/white_gaussian_noise.hpp"
 #include "test_types.hpp"
 
-#ifndef EIGEN_RUNTIME_NO_MALLOC
-#error "this test must be compiled with EIGEN_RUNTIME_NO_MALLOC"
-#endif
-
-namespace {
-bool countNews = false;
-long news = 0;
-}  // namespace
-
-// The counting operator new is left out under AddressSanitizer, whose own
-// operator new/delete pairing checks would otherwise report the replacement's
-// free() as a mismatch for blocks allocated elsewhere; Eigen's malloc check
-// still runs there, and the plain builds count every operator new.
-#if defined(__SANITIZE_ADDRESS__)
-#define AEGSBFN_TEST_COUNT_NEW 0
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define AEGSBFN_TEST_COUNT_NEW 0
-#endif
-#endif
-#ifndef AEGSBFN_TEST_COUNT_NEW
-#define AEGSBFN_TEST_COUNT_NEW 1
-#endif
-
-#if AEGSBFN_TEST_COUNT_NEW
-// g++ cannot see that the replaced operator new returns malloc memory.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-void* operator new(std::size_t n) {
-  if (countNews) ++news;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-#endif
-
 using namespace aegsbfn;
+using aegsbfn::test::heapCallsDuring;
 
 namespace {
-
-/// Runs f with both detectors armed; returns the number of operator new calls.
-template <class F>
-long heapCallsDuring(F&& f) {
-  news = 0;
-  countNews = true;
-  Eigen::internal::set_is_malloc_allowed(false);
-  try {
-    f();
-  } catch (...) {
-    Eigen::internal::set_is_malloc_allowed(true);
-    countNews = false;
-    throw;
-  }
-  Eigen::internal::set_is_malloc_allowed(true);
-  countNews = false;
-  return news;
-}
 
 template <class Agent>
 void placeUnits(Agent& agent, Index units, RandomStream& rng) {
