@@ -38,6 +38,7 @@
 #include "aegsbfn/learning/low_pass_noise.hpp"
 #include "common/learning_program.hpp"
 #include "common/model_files.hpp"
+#include "common/trials_csv.hpp"
 #include "stamping/stamping_task.hpp"
 
 namespace {
@@ -95,24 +96,6 @@ std::string numbered(const char* stem, std::uint64_t trial) {
   return buf;
 }
 
-/// Keeps the header and the first `rows` data rows of trials.csv (resume).
-void cutTrialsCsv(const std::filesystem::path& file, std::uint64_t rows) {
-  std::vector<std::string> kept;
-  {
-    std::ifstream in(file);
-    std::string line;
-    while (kept.size() < rows + 1 && std::getline(in, line)) kept.push_back(line);
-  }
-  if (kept.empty()) kept.push_back(trialsHeader());
-  if (kept.size() != rows + 1)
-    throw std::runtime_error(file.string() + " holds " + std::to_string(kept.size() - 1) +
-                             " rows, fewer than the checkpoint's " + std::to_string(rows) +
-                             " trials");
-  std::ofstream out(file, std::ios::trunc);
-  for (const std::string& l : kept) out << l << '\n';
-  if (!out) throw std::runtime_error("cannot write " + file.string());
-}
-
 struct StampingSetup {
   using TaskType = StampingTask;
   using Noise = aegsbfn::LowPassNoise;
@@ -151,7 +134,7 @@ struct StampingSetup {
   }();
   std::optional<std::string> replay;
   bool visualize = false;
-  std::optional<std::ofstream> trialsCsv;
+  std::optional<aegsbfn::examples::TrialsCsv> trialsCsv;
   std::vector<double> times;  // time to fall of every trial of this process
   std::int64_t fullTrials = 0;
   std::int64_t nonFiniteTrials = 0;  // trials ended by a non-finite action
@@ -267,29 +250,16 @@ struct StampingSetup {
     if (!replay && policy == "learn") {
       if (visualize) throw aegsbfn::examples::UsageError("--visualize needs --replay or --policy");
       if (out) {
-        const std::filesystem::path file = *out / "trials.csv";
-        std::filesystem::create_directories(*out);
-        const std::uint64_t done = a.counters().trials;  // > 0 after --resume
-        if (done > 0) {
-          cutTrialsCsv(file, done);
-          // The kept rows' times and outcomes feed the summary's last-100 figures.
-          std::ifstream kept(file);
-          std::string line;
-          std::getline(kept, line);
-          while (std::getline(kept, line)) {
-            std::stringstream row(line);
-            std::string cell[4];
-            for (auto& c : cell) std::getline(row, c, ',');
-            times.push_back(std::stod(cell[3]));
-            if (cell[1] == "stamped") ++fullTrials;
-            if (cell[1] == "non_finite_action") ++nonFiniteTrials;
-          }
-          trialsCsv.emplace(file, std::ios::app);
-        } else {
-          trialsCsv.emplace(file, std::ios::trunc);
-          *trialsCsv << trialsHeader() << '\n';
+        trialsCsv.emplace(*out, trialsHeader(), a.counters().trials);  // cut back on --resume
+        // The kept rows' times and outcomes feed the summary's last-100 figures.
+        for (const std::string& line : trialsCsv->keptRows()) {
+          std::stringstream row(line);
+          std::string cell[4];
+          for (auto& c : cell) std::getline(row, c, ',');
+          times.push_back(std::stod(cell[3]));
+          if (cell[1] == "stamped") ++fullTrials;
+          if (cell[1] == "non_finite_action") ++nonFiniteTrials;
         }
-        if (!*trialsCsv) throw std::runtime_error("cannot write " + file.string());
       }
       return std::nullopt;
     }
@@ -328,10 +298,7 @@ struct StampingSetup {
     if (t.success()) ++fullTrials;
     if (t.outcome() == aegsbfn::examples::StampingOutcome::NonFiniteAction) ++nonFiniteTrials;
     if (!out) return;
-    if (trialsCsv) {
-      *trialsCsv << trialRow(trial, t) << '\n' << std::flush;
-      if (!*trialsCsv) throw std::runtime_error("cannot write trials.csv");
-    }
+    if (trialsCsv) trialsCsv->append(trialRow(trial, t));
     const bool every = logEvery > 0 && trial % std::uint64_t(logEvery) == 0;
     if (every || trial == 1 || std::int64_t(trial) == run.trials) {
       writeStepLog(*out / numbered("steps", trial), t);

@@ -24,6 +24,7 @@
 #include "aegsbfn/io/monitor_reader.hpp"
 #include "aegsbfn/learning/success_settling.hpp"
 #include "common/learning_program.hpp"
+#include "common/trials_csv.hpp"
 #include "standup/standup_setup.hpp"
 #include "standup/standup_task.hpp"
 
@@ -44,26 +45,6 @@ constexpr const char* kTrialsHeader =
     "trial,outcome,steps,max_chest_height,seat_left_s,off_seat_s,longest_standing_s,"
     "max_trunk_pitch,min_trunk_pitch,end_chest_height,end_trunk_pitch,mean_abs_action,"
     "actor_weight_max";
-
-/// Keeps the header and the first `rows` data rows of a trials.csv (resume);
-/// a missing file becomes a header alone. Returns the kept lines.
-std::vector<std::string> cutTrialsCsv(const std::filesystem::path& file, std::uint64_t rows) {
-  std::vector<std::string> kept;
-  {
-    std::ifstream in(file);
-    std::string line;
-    while (kept.size() < rows + 1 && std::getline(in, line)) kept.push_back(line);
-  }
-  if (kept.empty()) kept.emplace_back(kTrialsHeader);
-  if (kept.size() != rows + 1)
-    throw std::runtime_error(file.string() + " holds " + std::to_string(kept.size() - 1) +
-                             " rows, fewer than the checkpoint's " + std::to_string(rows) +
-                             " trials");
-  std::ofstream out(file, std::ios::trunc);
-  for (const std::string& l : kept) out << l << '\n';
-  if (!out) throw std::runtime_error("cannot write " + file.string());
-  return kept;
-}
 
 std::string trajectoryName(std::uint64_t trial) {
   char buf[64];
@@ -86,7 +67,7 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
   std::vector<std::string> inspect;
   bool visualize = false;
   std::optional<std::uint64_t> firstSuccess;
-  std::optional<std::ofstream> trialsCsv;
+  std::optional<aegsbfn::examples::TrialsCsv> trialsCsv;
 
   void declare(ParameterTable& t) {
     StandUpSetup::declare(t);
@@ -165,19 +146,11 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
       }
       if (visualize) throw aegsbfn::examples::UsageError("--visualize needs --replay");
       if (out) {
-        const std::filesystem::path file = *out / "trials.csv";
-        std::filesystem::create_directories(*out);
-        const std::uint64_t done = a.counters().trials;  // > 0 after --resume
-        if (done > 0) {
-          const std::vector<std::string> kept = cutTrialsCsv(file, done);
-          for (std::size_t k = 1; k < kept.size(); ++k)  // the outcome is the second column
-            if (kept[k].rfind(std::to_string(k) + ",non_finite_action,", 0) == 0) ++nonFiniteTrials;
-          trialsCsv.emplace(file, std::ios::app);
-        } else {
-          trialsCsv.emplace(file, std::ios::trunc);
-          *trialsCsv << kTrialsHeader << '\n';
-        }
-        if (!*trialsCsv) throw std::runtime_error("cannot write " + file.string());
+        trialsCsv.emplace(*out, kTrialsHeader, a.counters().trials);  // cut back on --resume
+        const std::vector<std::string>& kept = trialsCsv->keptRows();
+        for (std::size_t k = 0; k < kept.size(); ++k)  // the outcome is the second column
+          if (kept[k].rfind(std::to_string(k + 1) + ",non_finite_action,", 0) == 0)
+            ++nonFiniteTrials;
       }
       return std::nullopt;
     }
@@ -414,15 +387,14 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
     const double dt = task.dt;
     auto seconds = [dt](std::int64_t steps) { return double(steps) * dt; };
     char buf[512];
-    std::snprintf(
-        buf, sizeof buf, "%llu,%s,%lld,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4g,%.6g\n",
-        static_cast<unsigned long long>(trial), toString(t.outcome()),
-        static_cast<long long>(t.steps()), d.maxChestHeight,
-        d.seatLeftStep < 0 ? -1.0 : seconds(d.seatLeftStep), seconds(d.offSeatSteps),
-        seconds(d.longestStanding), d.maxTrunkPitch, d.minTrunkPitch, t.observation().chestHeight,
-        t.observation().trunkPitch, d.meanAbsAction, weightMax);
-    *trialsCsv << buf << std::flush;
-    if (!*trialsCsv) throw std::runtime_error("cannot write trials.csv");
+    std::snprintf(buf, sizeof buf, "%llu,%s,%lld,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4g,%.6g",
+                  static_cast<unsigned long long>(trial), toString(t.outcome()),
+                  static_cast<long long>(t.steps()), d.maxChestHeight,
+                  d.seatLeftStep < 0 ? -1.0 : seconds(d.seatLeftStep), seconds(d.offSeatSteps),
+                  seconds(d.longestStanding), d.maxTrunkPitch, d.minTrunkPitch,
+                  t.observation().chestHeight, t.observation().trunkPitch, d.meanAbsAction,
+                  weightMax);
+    trialsCsv->append(buf);
   }
 
   // The run's counters at a checkpoint, restored by --resume (the task's own
