@@ -49,10 +49,13 @@ namespace aegsbfn::examples {
 /// (StandUpSetup) with the run.* and agent.* keys, so that a run folder's
 /// config.yaml builds the same agent type; usable as the Setup of makeAgent().
 struct StandUpRunConfig : StandUpSetup {
+  std::int64_t evalPerturbed = 20;  ///< aegsbfn-standup's run.eval_perturbed (unused here)
+
   void declare(ParameterTable& t) {
     run.declare(t);
     agent.declare(t);
     StandUpSetup::declare(t);
+    t.add("run.eval_perturbed", &evalPerturbed, "(unused here)");
   }
 
   /// Throws UsageError when a parameter is bad or the task and agent
