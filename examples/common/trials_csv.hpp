@@ -1,11 +1,11 @@
 // examples/common/trials_csv.hpp - trials.csv, the per-trial diagnostics a
 // learning program writes into its --out folder beside monitor.csv (one
 // header line, then one row per learning trial, each flushed as it is
-// written). On --resume the file is cut back to the checkpoint's trials:
-// the header and the first `done` rows are kept (a row beyond them, torn or
-// whole, is dropped) and the run appends from there; the kept rows are
-// handed back so that a program can restore the summary figures it derives
-// from them.
+// written). On --resume the file is cut back, atomically, to the
+// checkpoint's trials: the header and the first `done` rows are kept (a row
+// beyond them, torn or whole, is dropped) and the run appends from there;
+// the kept rows are handed back so that a program can restore the summary
+// figures it derives from them.
 //
 // Thread safety: one thread per object.
 #pragma once
@@ -13,9 +13,12 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "aegsbfn/io/atomic_file.hpp"
 
 namespace aegsbfn::examples {
 
@@ -41,11 +44,11 @@ class TrialsCsv {
         throw std::runtime_error(file_.string() + " holds " + std::to_string(kept.size() - 1) +
                                  " rows, fewer than the checkpoint's " + std::to_string(done) +
                                  " trials");
-      {
-        std::ofstream cut(file_, std::ios::trunc);
-        for (const std::string& l : kept) cut << l << '\n';
-        if (!cut) throw std::runtime_error("cannot write " + file_.string());
-      }
+      std::string text;
+      for (const std::string& l : kept) text += l + '\n';
+      // atomically: a kill during the cut leaves the old file or the new one
+      io::writeFileAtomically(
+          file_, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
       kept_.assign(kept.begin() + 1, kept.end());
       out_.open(file_, std::ios::app);
     } else {
