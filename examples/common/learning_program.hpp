@@ -14,7 +14,7 @@
 //                                              // builds it with agent.dt)
 //     void checkNoise() const;                 // optional: more noise.* checks
 //     void declare(ParameterTable&);           // its task.* and noise.* keys
-//     TaskType makeTask() const;               // validates the task params
+//     TaskType makeTask();                     // validates the task params
 //     // optional hooks, used when present:
 //     void addFlags(CLI::App&);                // extra flags (e.g. --replay)
 //     void applyFlags(ParameterTable&);        // after the config: flags that set keys
