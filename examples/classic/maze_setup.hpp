@@ -73,16 +73,14 @@ struct MazeSetup {
     t.add("task.goal_reward", &task.goalReward, "reward of the step that enters the goal");
     t.add("task.distance_scale", &task.distanceScale,
           "per-step reward is -this * distance to goal (1/m)");
-    t.add("task.dt", &task.dt, "s per step (must equal agent.dt)");
+    t.retire("task.dt", "the step is agent.dt");
     t.add("noise.sigma", &noise.sigma, "white Gaussian exploration noise, pre-squash units");
   }
-  /// The maze; its step task.dt is a task key of its own, so it is checked
-  /// against the agent's control period here, before anything runs.
+  /// The maze; its step is the agent's control period (agent.dt, its one owner).
   [[nodiscard]] Maze makeTask() const {
-    if (task.dt != agent.learner.dt)
-      throw std::invalid_argument("task.dt = " + std::to_string(task.dt) +
-                                  " differs from agent.dt = " + std::to_string(agent.learner.dt));
-    return Maze(task);
+    Maze::Params p = task;
+    p.dt = agent.learner.dt;
+    return Maze(p);
   }
 
   /// The box spanned by the walls (for the default walls, the cup

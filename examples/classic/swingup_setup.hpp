@@ -57,7 +57,7 @@ struct SwingUpSetup {
   }();
 
   void declare(ParameterTable& t) {
-    t.add("task.dt", &task.dt, "control period, s (must equal agent.dt)");
+    t.retire("task.dt", "the control period is agent.dt");
     t.add("task.trial_seconds", &task.trialSeconds, "trial length, s");
     t.add("task.start_hanging_down", &task.startHangingDown,
           "start at theta = pi (+- start_noise) instead of Doya's theta ~ U[-pi, pi]");
@@ -68,13 +68,11 @@ struct SwingUpSetup {
     t.add("noise.v0", &noise.v0, "value-scaled noise: sigma0 at or below this value");
     t.add("noise.v1", &noise.v1, "value-scaled noise: no noise at or above this value");
   }
-  /// The task; its step task.dt is a task key of its own, so it is checked
-  /// against the agent's control period here, before anything runs.
+  /// The task; its step is the agent's control period (agent.dt, its one owner).
   [[nodiscard]] SwingUp makeTask() const {
-    if (task.dt != agent.learner.dt)
-      throw std::invalid_argument("task.dt = " + std::to_string(task.dt) +
-                                  " differs from agent.dt = " + std::to_string(agent.learner.dt));
-    return SwingUp(task);
+    SwingUp::Params p = task;
+    p.dt = agent.learner.dt;
+    return SwingUp(p);
   }
 };
 

@@ -100,6 +100,10 @@ class ParameterTable {
     return nullptr;
   }
 
+  /// A key that is not one any more (its value has another owner): a config
+  /// that sets it is refused with `why`, e.g. "the control period is agent.dt".
+  void retire(const std::string& name, const std::string& why) { retired_[name] = why; }
+
   /// Reads a YAML file; throws std::runtime_error "<file>:<line>: <key>: <problem>"
   /// listing every problem. Nothing is assigned unless the whole file is valid.
   void load(const std::string& path) {
@@ -221,7 +225,8 @@ class ParameterTable {
              std::vector<std::pair<const Entry*, YAML::Node>>& assignments, Problem& problem) {
     const Entry* entry = find(name);
     if (entry == nullptr) {
-      problem(keyNode, name, "unknown key");
+      const auto r = retired_.find(name);
+      problem(keyNode, name, r == retired_.end() ? "unknown key" : "not a key: " + r->second);
       return;
     }
     const std::string bad = validate(*entry, value);
@@ -378,6 +383,7 @@ class ParameterTable {
   }
 
   std::vector<Entry> entries_;
+  std::map<std::string, std::string> retired_;  ///< name -> why it is not a key
 };
 
 }  // namespace aegsbfn::examples

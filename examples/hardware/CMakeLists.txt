@@ -8,8 +8,8 @@ find_package(Threads REQUIRED)
 add_executable(aegsbfn-servo-sim servo_sim.cpp)
 target_link_libraries(aegsbfn-servo-sim PRIVATE aegsbfn::aegsbfn CLI11::CLI11 Threads::Threads
                       aegsbfn_warnings)
+target_include_directories(aegsbfn-servo-sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 if(TARGET aegsbfn::simbody AND TARGET aegsbfn_examples_common)
-  target_include_directories(aegsbfn-servo-sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
   target_link_libraries(aegsbfn-servo-sim PRIVATE aegsbfn_examples_common aegsbfn::simbody)
   target_compile_definitions(aegsbfn-servo-sim PRIVATE AEGSBFN_SERVO_SIM_STANDUP=1
                              AEGSBFN_MODEL_DIR="${AEGSBFN_MODEL_DIR}")

@@ -26,6 +26,7 @@
 // the guard's output, the chest height (sim) and every guard counter.
 // Exit status: 0, 1 run error, 2 usage, 3 the guard ended latched in safe-hold.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -42,6 +43,7 @@
 #include "aegsbfn/hardware/fault_injecting_joints.hpp"
 #include "aegsbfn/hardware/serial_port.hpp"
 #include "aegsbfn/io/agent_checkpoint.hpp"
+#include "common/cli_numbers.hpp"
 #include "hardware/joint_map_yaml.hpp"
 #include "hardware/run_options.hpp"
 #include "hardware/run_program.hpp"
@@ -52,6 +54,9 @@ namespace ex = aegsbfn::examples;
 using aegsbfn::Index;
 
 constexpr const char* program = "aegsbfn-run";
+/// Periods of one run at most (about 28 h at 10 ms; the fault schedule and
+/// the log grow with it).
+constexpr std::int64_t kMaxPeriods = 10'000'000;
 
 /// The stand-up plant as a JointHardware by reference (the plant cannot be
 /// moved into the guard): forwards every call.
@@ -237,8 +242,12 @@ int runAgent(const Options& o, const ex::StandUpRunConfig& cfg, Agent& agent) {
   aegsbfn::io::loadAgentCheckpoint(o.checkpoint, agent);
   const ex::RunTarget target = ex::parseRunTarget(o.target);
   const ex::StandUpParams& task = cfg.task;
-  const std::int64_t periods =
-      o.periods >= 0 ? o.periods : std::llround(task.trialSeconds / task.dt);
+  const double trialPeriods = std::round(task.trialSeconds / task.dt);
+  if (o.periods < 0 && !(trialPeriods <= double(kMaxPeriods)))
+    throw ex::UsageError("task.trial_seconds / agent.dt = " + std::to_string(trialPeriods) +
+                         " periods; a run has at most " + std::to_string(kMaxPeriods) +
+                         " (pass --periods)");
+  const std::int64_t periods = o.periods >= 0 ? o.periods : std::int64_t(trialPeriods);
   const std::vector<std::string> names{"hip_pitch", "knee", "ankle_pitch"};
 
   if (o.faults && target.kind != ex::RunTarget::Kind::Dynamixel)
@@ -414,19 +423,20 @@ int main(int argc, char** argv) {
     app.add_option("--faults", o.faults,
                    "dynamixel: inject faults, e.g. read=0.02,write=0.01,command=0.01,seed=3 "
                    "(readings and writes around the joints, commands before the guard)");
-    app.add_option("--reset-after", o.resetAfter,
-                   "after a latch, request a reset this many periods later (0: stay latched)")
-        ->check(CLI::NonNegativeNumber);
+    ex::addWholeNumberOption(
+        app, "--reset-after", o.resetAfter,
+        "after a latch, request a reset this many periods later (0: stay latched)", 0);
     app.add_option("--joint-map", o.jointMap,
                    "dynamixel: YAML 'joints: [{name, id, direction, offset}]' in the order "
                    "hip_pitch, knee, ankle_pitch (default IDs 1, 2, 3, direction 1, offset 0)")
         ->check(CLI::ExistingFile);
-    app.add_option("--bus-timeout-us", o.busTimeoutUs,
-                   "dynamixel: wait for each answer this long before a retry, us (default 5000)")
-        ->check(CLI::PositiveNumber);
-    app.add_option("--periods", o.periods,
-                   "control periods to run (default: task.trial_seconds / task.dt)")
-        ->check(CLI::NonNegativeNumber);
+    ex::addWholeNumberOption(
+        app, "--bus-timeout-us", o.busTimeoutUs,
+        "dynamixel: wait for each answer this long before a retry, us (default 5000)", 1,
+        std::int64_t{3600} * 1000000);
+    ex::addWholeNumberOption(app, "--periods", o.periods,
+                             "control periods to run (default: task.trial_seconds / agent.dt)", 0,
+                             kMaxPeriods);
     app.add_flag("--realtime", o.realtime,
                  "release periods on steady_clock (default: as fast as possible, a clock that "
                  "advances one period per period)");
@@ -436,14 +446,16 @@ int main(int argc, char** argv) {
                    "docs/hardware.md) or guard (SafetyGuardParams defaults, 2 rad/s, 40 rad/s^2, "
                    "a 0.25 s start window and a 0.5 rad/s ramp)")
         ->check(CLI::IsMember({"task", "guard"}));
-    app.add_option("--margin", o.margin, "guard position margin inside the URDF limits, rad");
-    app.add_option("--max-velocity", o.maxVelocity, "guard velocity limit, rad/s")
-        ->check(CLI::PositiveNumber);
-    app.add_option("--max-acceleration", o.maxAcceleration, "guard acceleration limit, rad/s^2")
-        ->check(CLI::PositiveNumber);
-    app.add_option("--reflex-velocity", o.reflexVelocity,
-                   "measured joint speed that counts towards the reflex, rad/s")
-        ->check(CLI::PositiveNumber);
+    ex::addRealNumberOption(app, "--margin", o.margin,
+                            "guard position margin inside the URDF limits, rad",
+                            ex::RealBound::NonNegative);
+    ex::addRealNumberOption(app, "--max-velocity", o.maxVelocity, "guard velocity limit, rad/s",
+                            ex::RealBound::Positive);
+    ex::addRealNumberOption(app, "--max-acceleration", o.maxAcceleration,
+                            "guard acceleration limit, rad/s^2", ex::RealBound::Positive);
+    ex::addRealNumberOption(app, "--reflex-velocity", o.reflexVelocity,
+                            "measured joint speed that counts towards the reflex, rad/s",
+                            ex::RealBound::Positive);
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -49,19 +49,17 @@ namespace aegsbfn::examples {
 /// (StandUpSetup) with the run.* and agent.* keys, so that a run folder's
 /// config.yaml builds the same agent type; usable as the Setup of makeAgent().
 struct StandUpRunConfig : StandUpSetup {
-  std::int64_t evalPerturbed = 20;  ///< aegsbfn-standup's run.eval_perturbed (unused here)
-
   void declare(ParameterTable& t) {
     run.declare(t);
     agent.declare(t);
     StandUpSetup::declare(t);
-    t.add("run.eval_perturbed", &evalPerturbed, "(unused here)");
   }
 
-  /// Throws UsageError when a parameter is bad or the task and agent
-  /// disagree (as aegsbfn-standup refuses them).
-  void validate() const {
+  /// Binds the task to the agent (bindTaskToAgent) and validates; throws
+  /// UsageError when a parameter is bad (as aegsbfn-standup refuses it).
+  void validate() {
     try {
+      bindTaskToAgent();
       StandUpSetup::validate();
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());

@@ -28,6 +28,7 @@
 #include <CLI/CLI.hpp>
 
 #include "aegsbfn/hardware/simulated_dynamixel_chain.hpp"
+#include "common/cli_numbers.hpp"
 #if AEGSBFN_SERVO_SIM_STANDUP
 #include "hardware/joint_map_yaml.hpp"
 #include "hardware/run_program.hpp"
@@ -56,9 +57,10 @@ int main(int argc, char** argv) try {
   std::optional<int> imuId;
   bool lockstep = false;
   double period = 0.01;
-  app.add_option("--servos", servos, "number of servos, IDs 1..N (ignored with --ids)")
-      ->check(CLI::Range(1, 252));
-  app.add_option("--ids", ids, "explicit servo IDs, e.g. --ids 1 2 7")->check(CLI::Range(0, 252));
+  namespace ex = aegsbfn::examples;
+  ex::addWholeNumberOption(app, "--servos", servos,
+                           "number of servos, IDs 1..N (ignored with --ids)", 1, 252);
+  ex::addWholeNumberListOption(app, "--ids", ids, "explicit servo IDs, e.g. --ids 1 2 7", 0, 252);
   app.add_option("--plant", plant,
                  "servo model: 'none' (first-order servos) or 'standup' (the stand-up plant's "
                  "hip_pitch, knee, ankle_pitch as the servos of --joint-map, IDs 1 2 3 by default)")
@@ -71,35 +73,41 @@ int main(int argc, char** argv) try {
                  "standup: YAML 'joints: [{name, id, direction, offset}]' in the order hip_pitch, "
                  "knee, ankle_pitch (the file aegsbfn-run reads)")
       ->check(CLI::ExistingFile);
-  app.add_option("--imu-id", imuId,
-                 "ID of the trunk IMU sub-controller (standup: default 200; none: no IMU unless "
-                 "given, and then it reads zeros)")
-      ->check(CLI::Range(0, 252));
+  ex::addWholeNumberOption(app, "--imu-id", imuId,
+                           "ID of the trunk IMU sub-controller (standup: default 200; none: no "
+                           "IMU unless given, and then it reads zeros)",
+                           0, 252);
   app.add_flag("--lockstep", lockstep,
                "move on by one control period after each Sync Write of goal positions, never by "
                "real time (deterministic)");
-  app.add_option("--period", period,
-                 "none: the control period of --lockstep, s (standup: the task's dt)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--time-constant", timeConstant, "first-order servo time constant, s")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--corrupt-every", corruptEvery, "corrupt the CRC of every K-th answer (0: never)")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--silent-id", silentId, "this servo never answers");
-  app.add_option("--delay-us", delayMicros, "delay every answer by this many microseconds")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--alert-id", alertId, "this servo's answers carry the hardware-error alert bit");
-  app.add_option("--alert-bits", alertBits,
-                 "its Hardware Error Status (address 70): 1 voltage, 4 overheating, 8 encoder, "
-                 "16 electrical shock, 32 overload")
-      ->check(CLI::Range(0, 255));
-  app.add_option("--exit-after", exitAfter,
-                 "close the terminal after this many seconds (the device disappears; 0: never)")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--safe-ticks", safeTicks,
-                 "goal positions outside [MIN MAX] ticks are counted as unsafe")
-      ->expected(2);
-  CLI11_PARSE(app, argc, argv);
+  ex::addRealNumberOption(app, "--period", period,
+                          "none: the control period of --lockstep, s (standup: agent.dt)",
+                          ex::RealBound::Positive);
+  ex::addRealNumberOption(app, "--time-constant", timeConstant,
+                          "first-order servo time constant, s", ex::RealBound::Positive);
+  ex::addWholeNumberOption(app, "--corrupt-every", corruptEvery,
+                           "corrupt the CRC of every K-th answer (0: never)", 0);
+  ex::addWholeNumberOption(app, "--silent-id", silentId, "this servo never answers", 0, 252);
+  ex::addWholeNumberOption(app, "--delay-us", delayMicros,
+                           "delay every answer by this many microseconds", 0, 10'000'000);
+  ex::addWholeNumberOption(app, "--alert-id", alertId,
+                           "this servo's answers carry the hardware-error alert bit", 0, 252);
+  ex::addWholeNumberOption(app, "--alert-bits", alertBits,
+                           "its Hardware Error Status (address 70): 1 voltage, 4 overheating, 8 "
+                           "encoder, 16 electrical shock, 32 overload",
+                           0, 255);
+  ex::addRealNumberOption(
+      app, "--exit-after", exitAfter,
+      "close the terminal after this many seconds (the device disappears; 0: never)",
+      ex::RealBound::NonNegative);
+  ex::addWholeNumberListOption(app, "--safe-ticks", safeTicks,
+                               "goal positions outside [MIN MAX] ticks are counted as unsafe", 0,
+                               4095, 2);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // a bad flag or number: a usage error
+  }
 
   aegsbfn::dynamixel::SimulatedServoOptions options;
   options.timeConstant = timeConstant;
@@ -109,7 +117,6 @@ int main(int argc, char** argv) try {
   options.imuId = imuId.value_or(-1);
   aegsbfn::dynamixel::ServoChainModel* model = nullptr;
 #if AEGSBFN_SERVO_SIM_STANDUP
-  namespace ex = aegsbfn::examples;
   std::unique_ptr<ex::StandUpChainModel> standUp;
   if (plant == "standup") {
     ex::StandUpRunConfig cfg;

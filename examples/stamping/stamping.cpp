@@ -145,8 +145,8 @@ struct StampingSetup {
           "models/hoap1/hoap1.urdf)");
     t.add("task.gait_file", &task.gaitFile,
           "gait template CSV (default: the project's models/hoap1/stamping_gait.csv)");
-    t.add("task.dt", &task.dt, "control period, s (must equal agent.dt and the template's rows)");
-    t.add("task.u_max", &task.uMax, "largest change of p per step, m (clip; = agent.u_max)");
+    t.retire("task.dt", "the control period is agent.dt (it must equal the template's rows)");
+    t.retire("task.u_max", "the largest change of p per step is agent.u_max");
     t.add("task.p_max", &task.pMax, "largest |p|, m");
     t.add("task.waist_height", &task.waistHeight, "pelvis (hip line) above the floor, m");
     t.add("task.waist_x", &task.waistX, "pelvis forward of the ankles, m");
@@ -183,20 +183,19 @@ struct StampingSetup {
 
   /// The task: the model files' paths made absolute (resolvedModelPath, so
   /// config.yaml and the run identity name the files read), each file read
-  /// (a missing or bad one is named by its key). agent.u_max owns the action
-  /// bound (eq. 1 keeps every action within it); the task's own clip
-  /// (task.u_max, a key of the task) guards its input with the same value,
-  /// so a config that sets another is refused.
+  /// (a missing or bad one is named by its key). The task's control period
+  /// and its clip of u are the agent's (agent.dt, agent.u_max: one owner
+  /// each; eq. 1 keeps every action within u_max, and the clip guards the
+  /// task's input with the same value).
   [[nodiscard]] StampingTask makeTask() {
     task.modelFile = aegsbfn::examples::resolvedModelPath(task.modelFile);
     task.gaitFile = aegsbfn::examples::resolvedModelPath(task.gaitFile);
-    if (task.dt != agent.learner.dt)
-      throw std::invalid_argument("task.dt = " + std::to_string(task.dt) +
-                                  " differs from agent.dt = " + std::to_string(agent.learner.dt));
     const std::vector<double>& uMax = agent.learner.actor.uMax;
-    if (uMax.size() != 1 || uMax[0] != task.uMax)
-      throw std::invalid_argument("agent.u_max must be one value equal to task.u_max = " +
-                                  std::to_string(task.uMax));
+    if (uMax.size() != 1)
+      throw std::invalid_argument("agent.u_max must be one value, got " +
+                                  std::to_string(uMax.size()));
+    task.dt = agent.learner.dt;
+    task.uMax = uMax[0];
     if (logEvery < 0)
       throw std::invalid_argument("task.log_every must be >= 0, got " + std::to_string(logEvery));
     task.validate();

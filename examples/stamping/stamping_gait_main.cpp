@@ -10,6 +10,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/cli_numbers.hpp"
+
 #include "stamping/stamping_gait.hpp"
 
 int main(int argc, char** argv) {
@@ -18,12 +20,18 @@ int main(int argc, char** argv) {
   CLI::App app("Writes the HOAP-1 stamping gait template (17.9 s, 10 ms rows) as CSV.",
                "aegsbfn-stamping-gait");
   app.add_option("--out", out, "CSV file to write (default: standard output)");
-  app.add_option("--peak-lift", p.peakLift, "idle-foot peak of the steady steps, m")
-      ->capture_default_str();
-  app.add_option("--first-peak-lift", p.firstPeakLift, "idle-foot peak of the first step, m")
-      ->capture_default_str();
-  app.add_option("--duration", p.duration, "template length, s")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  namespace ex = aegsbfn::examples;
+  ex::addRealNumberOption(app, "--peak-lift", p.peakLift, "idle-foot peak of the steady steps, m",
+                          ex::RealBound::Positive);
+  ex::addRealNumberOption(app, "--first-peak-lift", p.firstPeakLift,
+                          "idle-foot peak of the first step, m", ex::RealBound::Positive);
+  ex::addRealNumberOption(app, "--duration", p.duration, "template length, s",
+                          ex::RealBound::Positive);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   try {
     const auto rows = aegsbfn::examples::makeStampingGait(p);
     if (out.empty()) {

@@ -59,8 +59,7 @@ std::string trajectoryName(std::uint64_t trial) {
 struct StandUpProgram : aegsbfn::examples::StandUpSetup {
   std::optional<aegsbfn::SuccessSettling> settling;
   std::optional<std::ofstream> settleCsv;
-  std::int64_t perturbedEpisodes = 20;  ///< run.eval_perturbed, --eval-perturbed
-  std::optional<std::string> perturbedFlag;
+  std::optional<std::string> perturbedFlag;               ///< --eval-perturbed (run.eval_perturbed)
   Eigen::Vector3d targetLower = Eigen::Vector3d::Zero();  ///< of makeTask()'s task
   Eigen::Vector3d targetUpper = Eigen::Vector3d::Zero();
   std::optional<std::string> replay;
@@ -69,13 +68,6 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
   std::optional<std::uint64_t> firstSuccess;
   std::optional<aegsbfn::examples::TrialsCsv> trialsCsv;
 
-  void declare(ParameterTable& t) {
-    StandUpSetup::declare(t);
-    t.add("run.eval_perturbed", &perturbedEpisodes,
-          "greedy episodes from perturbed starts (task.perturb_*) after learning and with "
-          "--replay (0: none)");
-    t.atLeast("run.eval_perturbed", 0);
-  }
   void applyFlags(ParameterTable& t) {
     if (perturbedFlag) t.setFromText("run.eval_perturbed", *perturbedFlag, "--eval-perturbed");
   }

@@ -24,6 +24,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/cli_numbers.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -71,9 +73,7 @@ int main(int argc, char** argv) {
   app.add_option("--seeds", seedsText, "seeds, e.g. 0-19 or 1,4,7-9")->capture_default_str();
   app.add_option("--methods", methodsText, "comma-separated --growth values (ae, a, none)")
       ->capture_default_str();
-  app.add_option("--jobs", jobs, "runs at the same time")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  aegsbfn::examples::addWholeNumberOption(app, "--jobs", jobs, "runs at the same time", 1, 1024);
   app.add_option("--out", out, "root folder: OUT/<method>/seed-NNN")->capture_default_str();
   app.add_option("extra", extra, "arguments after -- are passed to every aegsbfn-standup run");
   try {

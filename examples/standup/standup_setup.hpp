@@ -65,6 +65,10 @@ struct StandUpSetup {
   /// Perturbed evaluation starts (--eval-perturbed; task.perturb_* keys).
   StandUpPerturbationParams perturbation;
   std::int64_t trajectoryEvery = 500;
+  /// run.eval_perturbed: greedy episodes from perturbed starts after
+  /// learning and with --replay (aegsbfn-standup; a key of every stand-up
+  /// config, so that aegsbfn-run reads the run's config.yaml as it is).
+  std::int64_t perturbedEpisodes = 20;
   AgentConfig agent = [] {
     AgentConfig c;  // the paper's learner and growth: the library's defaults (u_max pi/36)
     c.actorShape = {1.0, 0.57, 1.0, 0.57, 1.0, 0.57, 1.0, 0.57};
@@ -81,7 +85,8 @@ struct StandUpSetup {
     return r;
   }();
 
-  /// The task.* and noise.* keys (run.* and agent.* are RunConfig's and AgentConfig's).
+  /// The task.* and noise.* keys and run.eval_perturbed (the other run.* keys
+  /// and the agent.* keys are RunConfig's and AgentConfig's).
   void declare(ParameterTable& t) {
     t.add("task.model_file", &task.robotUrdf,
           "robot URDF, a relative path from the working directory (default: the project's "
@@ -89,10 +94,9 @@ struct StandUpSetup {
     t.add("task.chair_file", &task.chairUrdf,
           "chair URDF, its first collision box the seat (default: the project's "
           "models/hoap1/chair.urdf)");
-    t.add("task.dt", &task.dt, "control period, s (must equal agent.dt)");
     t.add("task.trial_seconds", &task.trialSeconds, "trial length t_total, s");
-    t.add("task.u_max", &task.uMax,
-          "largest servo-target change per step, rad (clip; = agent.u_max)");
+    t.retire("task.dt", "the control period is agent.dt");
+    t.retire("task.u_max", "the largest target change per step is agent.u_max");
     t.add("task.start_angles", &task.startAngles,
           "seated start: hip pitch, knee, ankle pitch, rad (feet drawn back by default)");
     t.add("task.start_hip_x", &task.startHipX, "start x of the hip centre in the chair frame, m");
@@ -149,21 +153,31 @@ struct StandUpSetup {
     t.add("noise.settle_greedy_every", &settleGreedyEvery,
           "success settling: 0 counts the learning trials' successes; N counts a greedy "
           "episode's after every N trials");
+    t.add("run.eval_perturbed", &perturbedEpisodes,
+          "greedy episodes from perturbed starts (task.perturb_*) after learning and with "
+          "--replay (0: none)");
+    t.atLeast("run.eval_perturbed", 0);
   }
 
-  /// Throws std::invalid_argument when the task and agent disagree, a
-  /// task.* parameter is bad or a model file cannot be read (naming its key).
-  void validate() const {
-    // agent.u_max owns the action bound (eq. 1 keeps every action within
-    // it); the task's clip (task.u_max, a key of the task) guards its input
-    // with the same value, so a config that sets another is refused.
-    if (task.dt != agent.learner.dt)
-      throw std::invalid_argument("task.dt = " + std::to_string(task.dt) +
-                                  " differs from agent.dt = " + std::to_string(agent.learner.dt));
+  /// Sets the task's control period and action bound from the agent's, their
+  /// one owner (agent.dt; agent.u_max, within which eq. 1 keeps every action,
+  /// and with which the task's clip guards its input). Throws
+  /// std::invalid_argument unless agent.u_max is one value (the bound of
+  /// every joint's target change).
+  void bindTaskToAgent() {
     const std::vector<double>& uMax = agent.learner.actor.uMax;
-    if (uMax.size() != 1 || uMax[0] != task.uMax)
-      throw std::invalid_argument("agent.u_max must be one value equal to task.u_max = " +
-                                  std::to_string(task.uMax));
+    if (uMax.size() != 1)
+      throw std::invalid_argument(
+          "agent.u_max must be one value, the largest target change per "
+          "step of every joint; got " +
+          std::to_string(uMax.size()));
+    task.dt = agent.learner.dt;
+    task.uMax = uMax[0];
+  }
+
+  /// Throws std::invalid_argument when a task.* parameter is bad or a model
+  /// file cannot be read (naming its key).
+  void validate() const {
     if (trajectoryEvery < 0)
       throw std::invalid_argument("task.trajectory_every must be >= 0, got " +
                                   std::to_string(trajectoryEvery));
@@ -173,10 +187,12 @@ struct StandUpSetup {
     requireReadableFile("task.chair_file", task.chairUrdf);
   }
 
-  /// The task of these parameters: the model files' paths made absolute
+  /// The task of these parameters: bound to the agent (bindTaskToAgent),
+  /// the model files' paths made absolute
   /// (resolvedModelPath, so config.yaml and the run identity name the files
   /// read), validate(), each file parsed (a bad one is named by its key).
   [[nodiscard]] StandUpTask makeTask() {
+    bindTaskToAgent();
     task.robotUrdf = resolvedModelPath(task.robotUrdf);
     task.chairUrdf = resolvedModelPath(task.chairUrdf);
     validate();

@@ -10,3 +10,6 @@ target_link_libraries(aegsbfn-aggregate PRIVATE aegsbfn::aegsbfn aegsbfn_warning
 add_executable(aegsbfn-plot plot_main.cpp)
 target_link_libraries(aegsbfn-plot PRIVATE aegsbfn::aegsbfn aegsbfn_warnings CLI11::CLI11
                       nlohmann_json::nlohmann_json)
+# common/cli_numbers.hpp: numeric flags read by the config's number parser.
+target_include_directories(aegsbfn-aggregate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(aegsbfn-plot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

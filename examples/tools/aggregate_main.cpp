@@ -20,6 +20,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/cli_numbers.hpp"
+
 #include "method_summary.hpp"
 #include "run_folder.hpp"
 
@@ -34,15 +36,19 @@ int main(int argc, char** argv) try {
   app.add_option("--out", out,
                  "aggregate JSON to write (default RUNS_DIR/aggregate.json); the table goes to "
                  "the same name with extension .txt");
-  app.add_option("--last", window, "trials at the end of each run for the success rate")
-      ->check(CLI::PositiveNumber)
-      ->default_val(100);
+  aegsbfn::examples::addWholeNumberOption(app, "--last", window,
+                                          "trials at the end of each run for the success rate", 1);
   long unitsAt = 0;
-  app.add_option("--units-at", unitsAt,
-                 "also report the actor and critic units at this trial (the paper's Fig. 9 "
-                 "compares them at trial 2922)")
-      ->check(CLI::PositiveNumber);
-  CLI11_PARSE(app, argc, argv);
+  aegsbfn::examples::addWholeNumberOption(
+      app, "--units-at", unitsAt,
+      "also report the actor and critic units at this trial (the paper's Fig. 9 compares them "
+      "at trial 2922)",
+      1L);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   if (out.empty()) out = (std::filesystem::path(runsDir) / "aggregate.json").string();
 
   const auto runs = findRunFolders(runsDir);

@@ -12,6 +12,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/cli_numbers.hpp"
+
 #include "figures.hpp"
 #include "run_folder.hpp"
 
@@ -61,16 +63,13 @@ int main(int argc, char** argv) try {
                  "folder searched recursively for run folders (holding monitor.csv); may be "
                  "omitted when only --trajectory is given");
   app.add_option("--out", outDir, "folder for the SVG files (created)")->required();
-  app.add_option("--window", fo.window, "moving window of success rate and return, trials")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  app.add_option("--max-points", fo.maxPoints, "points per curve at most (thinned beyond)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  app.add_option("--l-stand", fo.lStand, "chest height standing, m (reference line)")
-      ->capture_default_str();
-  app.add_option("--l-down", fo.lDown, "chest height fallen, m (reference line)")
-      ->capture_default_str();
+  namespace ex = aegsbfn::examples;
+  ex::addWholeNumberOption(app, "--window", fo.window,
+                           "moving window of success rate and return, trials", 1);
+  ex::addWholeNumberOption(app, "--max-points", fo.maxPoints,
+                           "points per curve at most, thinned beyond", 2);
+  ex::addRealNumberOption(app, "--l-stand", fo.lStand, "chest height standing, m (reference line)");
+  ex::addRealNumberOption(app, "--l-down", fo.lDown, "chest height fallen, m (reference line)");
   app.add_flag("--all-trajectories", fo.allTrajectories,
                "chest-height figure: draw every trajectory CSV, not only successful trials");
   app.add_option("--trajectory", trajectories,
@@ -83,7 +82,11 @@ int main(int argc, char** argv) try {
                  "hip_pitch,knee,ankle_pitch; '*_NAME' columns match too)");
   app.add_option("--segments", segments,
                  "trunk,thigh,shank,ankle-height lengths, m (default 0.2435,0.097,0.100,0.040)");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
 
   if (runsDir.empty() && trajectories.empty())
     throw std::invalid_argument("give RUNS_DIR, --trajectory FILE, or both");

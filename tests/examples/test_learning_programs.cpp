@@ -345,6 +345,10 @@ TEST_CASE(
         f.string() + ":2: agent.gamma: expected a finite number within the range of a double " +
             "(magnitude 2.2e-308 to 1.8e308, or 0), got '1e999'");
   CHECK(steps == 200);
+  // a retired key names the key that owns its value
+  t.retire("task.dt", "the control period is agent.dt");
+  CHECK(problem("task:\n  dt: 0.1\n") ==
+        f.string() + ":2: task.dt: not a key: the control period is agent.dt");
   // one document with its optional markers, and markers only inside a value
   CHECK(problem("%YAML 1.2\n---\nagent:\n  gamma: 0.5\n...\n# end\n") == "no error");
   CHECK(gamma == 0.5);

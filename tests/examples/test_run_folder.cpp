@@ -591,6 +591,13 @@ TEST_CASE(
                         "--resume " + ckpt + " --out " + a.string() + " --eval-perturbed 3");
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Catch::Contains("run.eval_perturbed: this invocation has 3"));
+  // the task's step and action bound are the agent's keys alone
+  { std::ofstream(cfg) << "task:\n  dt: 0.02\n  u_max: 0.1\n"; }
+  r = runProgram(AEGSBFN_STANDUP_EXE, "--config " + cfg.string());
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Contains(":2: task.dt: not a key: the control period is agent.dt") &&
+                        Catch::Contains(":3: task.u_max: not a key: the largest target change "
+                                        "per step is agent.u_max"));
   r = runProgram(AEGSBFN_STANDUP_EXE, "--eval-perturbed -1 --out " + freshDir("standupP").string());
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Catch::Contains("--eval-perturbed (run.eval_perturbed): expected a whole "

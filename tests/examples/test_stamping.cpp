@@ -377,7 +377,7 @@ TEST_CASE("aegsbfn-stamping: the baselines, a short run's outputs and bad input"
   const fs::path bad = freshDir("bad");
   fs::create_directories(bad);
   std::ofstream(bad / "c.yaml") << "task:\n  u_max: 0.001\n";
-  CHECK(run("--trials 1 --config " + (bad / "c.yaml").string()) == 2);  // != agent.u_max
+  CHECK(run("--trials 1 --config " + (bad / "c.yaml").string()) == 2);  // agent.u_max owns it
   CHECK(run("--visualize --trials 1") == 2);
   for (const fs::path& p : {scripted, hold, learn, bad}) fs::remove_all(p);
 }

@@ -19,6 +19,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <csignal>
@@ -235,6 +236,21 @@ TEST_CASE(
   const std::string base = "--checkpoint " + ckpt.string() + " --target loopback";
   CHECK(runProgram(base, dir / "refused.log") == 2);
   CHECK(slurp(dir / "refused.log").find("has no IMU") != std::string::npos);
+  // numbers are read by the config's parser: no wrap, no NaN, exit 2
+  for (const auto& [args, message] :
+       {std::pair<std::string, std::string>{"--periods 99999999999999999999",
+                                            "--periods: expected a whole number from 0 to "
+                                            "10000000, got '99999999999999999999'"},
+        {"--periods -5", "--periods: expected a whole number from 0 to 10000000, got '-5'"},
+        {"--margin nan", "--margin: expected a finite number"},
+        {"--max-velocity 0", "--max-velocity: expected a finite number > 0, got '0'"},
+        {"--bus-timeout-us 1e3",
+         "--bus-timeout-us: expected a whole number from 1 to "
+         "3600000000, got '1e3'"}}) {
+    INFO(args);
+    CHECK(runProgram(base + " --imu none " + args, dir / "number.log") == 2);
+    CHECK_THAT(slurp(dir / "number.log"), Catch::Contains(message));
+  }
   REQUIRE(runProgram(base + " --imu none --periods 300 --out " + (dir / "loop.csv").string(),
                      dir / "loop.log") == 0);
   INFO(slurp(dir / "loop.log"));

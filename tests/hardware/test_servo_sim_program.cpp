@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <string>
 #include <thread>
+#include <utility>
 
 #include <sys/wait.h>
 
@@ -56,4 +57,30 @@ TEST_CASE("aegsbfn-servo-sim answers DynamixelBus and then disappears",
   CHECK(WEXITSTATUS(status) == 0);
   INFO(rest);  // 20 Sync Writes x 3 servos
   CHECK(rest.find(" 60 goal writes, 0 unsafe goals") != std::string::npos);
+}
+
+TEST_CASE("aegsbfn-servo-sim reads its numbers with the config's parser: a bad one is exit 2",
+          "[hardware][dynamixel][program]") {
+  for (const auto& [args, message] :
+       {std::pair<std::string, std::string>{"--servos -1",
+                                            "--servos: expected a whole number "
+                                            "from 1 to 252, got '-1'"},
+        {"--servos 99999999999999999999",
+         "--servos: expected a whole number from 1 to 252, got '99999999999999999999'"},
+        {"--delay-us 1e1", "--delay-us: expected a whole number from 0 to 10000000, got '1e1'"},
+        {"--period nan", "--period: expected a finite number"},
+        {"--safe-ticks 0 4096",
+         "--safe-ticks: expected a whole number from 0 to 4095, got "
+         "'4096'"}}) {
+    INFO(args);
+    FILE* child = ::popen((std::string(AEGSBFN_SERVO_SIM) + " " + args + " 2>&1").c_str(), "r");
+    REQUIRE(child != nullptr);
+    std::string out;
+    char buf[512];
+    while (std::fgets(buf, sizeof buf, child) != nullptr) out += buf;
+    const int status = ::pclose(child);
+    CHECK(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 2);
+    CHECK_THAT(out, Catch::Contains(message));
+  }
 }

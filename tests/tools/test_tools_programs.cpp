@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 
 #include "json_value.hpp"
 #include "tools_test_support.hpp"
@@ -143,4 +144,24 @@ TEST_CASE("aegsbfn-plot skips figures without data and fails on malformed input"
                  dir.path());
   CHECK(r.exitCode != 0);
   CHECK_THAT(r.output, Contains(badTraj.string()) && Contains("'ankle_pitch'"));
+}
+
+TEST_CASE("aegsbfn-aggregate and aegsbfn-plot read their numbers with the config's parser",
+          "[tools][programs]") {
+  ScratchDir dir("numbers");
+  for (const auto& [command, message] :
+       {std::pair<std::string, std::string>{
+            std::string(AEGSBFN_AGGREGATE_EXE) + " " + quoted(fixtureRuns()) + " --last 0",
+            "--last: expected a whole number from 1 to 18446744073709551615, got '0'"},
+        {std::string(AEGSBFN_AGGREGATE_EXE) + " " + quoted(fixtureRuns()) + " --last -1",
+         "--last: expected a whole number from 1 to 18446744073709551615, got '-1'"},
+        {std::string(AEGSBFN_PLOT_EXE) + " " + quoted(fixtureRuns()) + " --out " +
+             quoted(dir.path() / "figs") + " --l-stand nan",
+         "--l-stand: expected a finite number"}}) {
+    const auto r = runCommand(command, dir.path());
+    INFO(command << "\n" << r.output);
+    CHECK(r.exitCode == 2);
+    CHECK_THAT(r.output, Contains(message));
+  }
+  CHECK_FALSE(std::filesystem::exists(dir.path() / "figs"));
 }

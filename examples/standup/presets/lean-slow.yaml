@@ -27,7 +27,6 @@ task:
   servo_kd: [1, 1, 0.5]
   target_lower: []
   target_upper: []
-  u_max: 0.04363323129985824
   start_angles: [-2.0, 1.9198622, -0.44]
   start_target_offset: [0, 0, 0]   # targets = the start posture
 noise:
