@@ -29,6 +29,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -305,6 +306,35 @@ struct StampingSetup {
     }
   }
 
+  /// The IK counts of the whole run: this invocation's task's plus those of
+  /// the trials before a --resume (from the checkpoint's run counters).
+  [[nodiscard]] aegsbfn::examples::IkCounts runIkCounts(const StampingTask& t) const {
+    aegsbfn::examples::IkCounts c = t.ikCounts();
+    c.solves += ikBefore.solves;
+    c.notConverged += ikBefore.notConverged;
+    c.singular += ikBefore.singular;
+    c.jointLimit += ikBefore.jointLimit;
+    c.damped += ikBefore.damped;
+    return c;
+  }
+  void addRunCounters(std::vector<std::pair<std::string, std::uint64_t>>& c,
+                      const StampingTask& t) const {
+    const aegsbfn::examples::IkCounts ik = runIkCounts(t);
+    c.emplace_back("ik_solves", ik.solves);
+    c.emplace_back("ik_not_converged", ik.notConverged);
+    c.emplace_back("ik_singular", ik.singular);
+    c.emplace_back("ik_joint_limit", ik.jointLimit);
+    c.emplace_back("ik_damped", ik.damped);
+  }
+  void restoreRunCounters(const std::map<std::string, std::uint64_t>& c) {
+    ikBefore.solves = c.at("ik_solves");
+    ikBefore.notConverged = c.at("ik_not_converged");
+    ikBefore.singular = c.at("ik_singular");
+    ikBefore.jointLimit = c.at("ik_joint_limit");
+    ikBefore.damped = c.at("ik_damped");
+  }
+  aegsbfn::examples::IkCounts ikBefore;  ///< of the trials before a --resume
+
   void addSummary(JsonObject& j, const StampingTask& t) const {
     double last = std::nan("");
     if (!times.empty()) {
@@ -313,7 +343,7 @@ struct StampingSetup {
       for (std::size_t i = times.size() - n; i < times.size(); ++i) sum += times[i];
       last = sum / double(n);
     }
-    const aegsbfn::examples::IkCounts ik = t.ikCounts();
+    const aegsbfn::examples::IkCounts ik = runIkCounts(t);
     j.add("trial_seconds", double(t.maxSteps()) * task.dt)
         .add("mean_time_to_fall_last_100", last)
         .add("full_trials", static_cast<long long>(fullTrials))

@@ -22,8 +22,9 @@ target_compile_definitions(test_run_folder PRIVATE
 add_dependencies(test_run_folder aegsbfn-pendulum aegsbfn-mountaincar aegsbfn-swingup aegsbfn-maze)
 if(TARGET aegsbfn::simbody)
   target_compile_definitions(test_run_folder PRIVATE
-    AEGSBFN_STANDUP_EXE="$<TARGET_FILE:aegsbfn-standup>")
-  add_dependencies(test_run_folder aegsbfn-standup)
+    AEGSBFN_STANDUP_EXE="$<TARGET_FILE:aegsbfn-standup>"
+    AEGSBFN_STAMPING_EXE="$<TARGET_FILE:aegsbfn-stamping>")
+  add_dependencies(test_run_folder aegsbfn-standup aegsbfn-stamping)
 endif()
 
 if(TARGET aegsbfn::simbody)

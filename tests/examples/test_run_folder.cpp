@@ -606,3 +606,12 @@ TEST_CASE(
   fs::remove(cfg);
 }
 #endif
+
+#ifdef AEGSBFN_STAMPING_EXE
+TEST_CASE(
+    "aegsbfn-stamping: resuming from every checkpoint gives the straight run's summary.json, "
+    "monitor.csv and trials.csv, torn last lines included",
+    "[programs][run-folder]") {
+  checkResumeFromEveryCheckpoint(AEGSBFN_STAMPING_EXE, "--seed 2 --eval 1", 3, "stamping");
+}
+#endif
