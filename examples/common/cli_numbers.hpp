@@ -53,35 +53,44 @@ inline double realNumberOfFlag(const std::string& flag, const std::string& text,
   return *v;
 }
 
-/// A whole-number option in [lo, hi] (default: the type's range).
-/// --help shows the target's value as the default.
-template <class Int>
-CLI::Option* addWholeNumberOption(CLI::App& app, const std::string& name, Int& target,
+namespace detail {
+/// The number a flag's target holds: T for T and for std::optional<T>.
+template <class T>
+struct FlagNumber {
+  using type = T;
+  static constexpr bool optional = false;
+};
+template <class T>
+struct FlagNumber<std::optional<T>> {
+  using type = T;
+  static constexpr bool optional = true;
+};
+/// --help shows a plain target's value as the default (an optional one has none).
+template <class Target>
+CLI::Option* showDefault(CLI::Option* o, const Target& target) {
+  if constexpr (!FlagNumber<Target>::optional) {
+    std::ostringstream shown;
+    shown << target;
+    o->default_str(shown.str());
+  }
+  return o;
+}
+}  // namespace detail
+
+/// A whole-number option in [lo, hi] (default: the type's range) into an
+/// Int or a std::optional<Int> (set only when the flag is given).
+template <class Target, class Int = typename detail::FlagNumber<Target>::type>
+CLI::Option* addWholeNumberOption(CLI::App& app, const std::string& name, Target& target,
                                   const std::string& help,
                                   std::type_identity_t<Int> lo = std::numeric_limits<Int>::min(),
                                   std::type_identity_t<Int> hi = std::numeric_limits<Int>::max()) {
-  return app
-      .add_option_function<std::string>(
-          name,
-          [&target, name, lo, hi](const std::string& text) {
-            target = wholeNumberOfFlag<Int>(name, text, lo, hi);
-          },
-          help)
-      ->default_str(std::to_string(target));
-}
-
-/// The same for std::optional<Int> (set only when the flag is given).
-template <class Int>
-CLI::Option* addWholeNumberOption(CLI::App& app, const std::string& name,
-                                  std::optional<Int>& target, const std::string& help,
-                                  std::type_identity_t<Int> lo = std::numeric_limits<Int>::min(),
-                                  std::type_identity_t<Int> hi = std::numeric_limits<Int>::max()) {
-  return app.add_option_function<std::string>(
-      name,
-      [&target, name, lo, hi](const std::string& text) {
-        target = wholeNumberOfFlag<Int>(name, text, lo, hi);
-      },
-      help);
+  return detail::showDefault(app.add_option_function<std::string>(
+                                 name,
+                                 [&target, name, lo, hi](const std::string& text) {
+                                   target = wholeNumberOfFlag<Int>(name, text, lo, hi);
+                                 },
+                                 help),
+                             target);
 }
 
 /// A list of whole numbers in [lo, hi] (`count` values, or one or more when 0).
@@ -103,27 +112,19 @@ CLI::Option* addWholeNumberListOption(CLI::App& app, const std::string& name,
   return o;
 }
 
-/// A finite real option within `bound`.
-inline CLI::Option* addRealNumberOption(CLI::App& app, const std::string& name, double& target,
-                                        const std::string& help, RealBound bound = RealBound::Any) {
-  return app.add_option_function<std::string>(
-      name,
-      [&target, name, bound](const std::string& text) {
-        target = realNumberOfFlag(name, text, bound);
-      },
-      help);
-}
-
-/// The same for std::optional<double> (set only when the flag is given).
-inline CLI::Option* addRealNumberOption(CLI::App& app, const std::string& name,
-                                        std::optional<double>& target, const std::string& help,
-                                        RealBound bound = RealBound::Any) {
-  return app.add_option_function<std::string>(
-      name,
-      [&target, name, bound](const std::string& text) {
-        target = realNumberOfFlag(name, text, bound);
-      },
-      help);
+/// A finite real option within `bound` into a double or a
+/// std::optional<double> (set only when the flag is given).
+template <class Target>
+CLI::Option* addRealNumberOption(CLI::App& app, const std::string& name, Target& target,
+                                 const std::string& help, RealBound bound = RealBound::Any) {
+  static_assert(std::is_same_v<typename detail::FlagNumber<Target>::type, double>);
+  return detail::showDefault(app.add_option_function<std::string>(
+                                 name,
+                                 [&target, name, bound](const std::string& text) {
+                                   target = realNumberOfFlag(name, text, bound);
+                                 },
+                                 help),
+                             target);
 }
 
 }  // namespace aegsbfn::examples
