@@ -89,8 +89,7 @@ class Maze {
     problems.requirePositive("maxSpeed", p.maxSpeed);
     problems.requirePositive("dt", p.dt);
     if (p.maxSteps < 1) problems.add("maxSteps must be >= 1, got ", p.maxSteps);
-    if (!(p.startNoise >= 0.0 && std::isfinite(p.startNoise)))
-      problems.add("startNoise must be finite and >= 0, got ", p.startNoise);
+    problems.requireNonNegative("startNoise", p.startNoise);
     auto inside = [&](double v) { return v > 0.0 && v < p.size; };
     if (!(inside(p.startX - p.startNoise) && inside(p.startX + p.startNoise) &&
           inside(p.startY - p.startNoise) && inside(p.startY + p.startNoise)))

@@ -63,10 +63,8 @@ class Pendulum {
     problems.requirePositive("maxSpeed", params_.maxSpeed);
     problems.requirePositive("maxTorque", params_.maxTorque);
     if (params_.maxSteps < 1) problems.add("maxSteps must be >= 1, got ", params_.maxSteps);
-    if (!(params_.initialAngle >= 0.0 && std::isfinite(params_.initialAngle)))
-      problems.add("initialAngle must be finite and >= 0, got ", params_.initialAngle);
-    if (!(params_.initialSpeed >= 0.0 && std::isfinite(params_.initialSpeed)))
-      problems.add("initialSpeed must be finite and >= 0, got ", params_.initialSpeed);
+    problems.requireNonNegative("initialAngle", params_.initialAngle);
+    problems.requireNonNegative("initialSpeed", params_.initialSpeed);
     problems.throwIfAny();
   }
 

@@ -62,20 +62,16 @@ class SwingUp {
     problems.requirePositive("m", params_.m);
     problems.requirePositive("l", params_.l);
     problems.requireFinite("g", params_.g);
-    if (!(params_.mu >= 0.0 && std::isfinite(params_.mu)))
-      problems.add("mu must be finite and >= 0, got ", params_.mu);
+    problems.requireNonNegative("mu", params_.mu);
     problems.requirePositive("uMax", params_.uMax);
     problems.requirePositive("dt", params_.dt);
     if (params_.substeps < 1) problems.add("substeps must be >= 1, got ", params_.substeps);
     problems.requirePositive("trialSeconds", params_.trialSeconds);
-    if (!(params_.successSeconds >= 0.0 && std::isfinite(params_.successSeconds)))
-      problems.add("successSeconds must be finite and >= 0, got ", params_.successSeconds);
+    problems.requireNonNegative("successSeconds", params_.successSeconds);
     problems.requirePositive("uprightAngle", params_.uprightAngle);
-    if (!(params_.overRotationAngle >= 0.0 && std::isfinite(params_.overRotationAngle)))
-      problems.add("overRotationAngle must be finite and >= 0, got ", params_.overRotationAngle);
+    problems.requireNonNegative("overRotationAngle", params_.overRotationAngle);
     problems.requireFinite("overRotationReward", params_.overRotationReward);
-    if (!(params_.startNoise >= 0.0 && std::isfinite(params_.startNoise)))
-      problems.add("startNoise must be finite and >= 0, got ", params_.startNoise);
+    problems.requireNonNegative("startNoise", params_.startNoise);
     problems.throwIfAny();
     maxSteps_ = static_cast<int>(std::lround(params_.trialSeconds / params_.dt));
     if (maxSteps_ < 1) maxSteps_ = 1;

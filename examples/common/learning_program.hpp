@@ -75,6 +75,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <concepts>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -139,7 +140,7 @@ struct AgentConfig {
   AeGsbfnGrowth::Params growth;          ///< eqs. 10-13 (--growth a: the allocation only)
   std::vector<double> actorShape{1.0};   ///< diagonal of the actor's M (eq. 9)
   std::vector<double> criticShape{1.0};  ///< diagonal of the critic's M (eq. 9)
-  std::int64_t maxUnits = 5000;          ///< cap on the units of each network
+  GaussianSoftmaxNetworkParams network;  ///< each network's unit cap (agent.max_units)
   std::vector<double> gridLower{0.0};    ///< --growth none: fixed grid of units
   std::vector<double> gridUpper{1.0};
   std::vector<double> gridCounts{5.0};
@@ -170,12 +171,29 @@ struct AgentConfig {
     t.add("agent.xi_max", &growth.xiMax, "AE: activation-trace threshold xi_max (eq. 12)");
     t.add("agent.t_erase", &growth.tErase,
           "AE: minimum unit age T_erase in s before elimination (eq. 12)");
-    t.add("agent.max_units", &maxUnits, "cap on the units of each network");
+    t.add("agent.max_units", &network.maxUnits,
+          "cap on the units of each network (an allocation beyond it is refused and counted)");
     t.add("agent.grid_lower", &gridLower, "--growth none: lower corner of the fixed grid of units");
     t.add("agent.grid_upper", &gridUpper, "--growth none: upper corner of the fixed grid of units");
     t.add("agent.grid_counts", &gridCounts, "--growth none: grid points per state dimension");
+    t.atLeast("agent.max_units", 1);
   }
 };
+
+/// Binds a task's control period and action bound to the agent's, their
+/// one owner: dt = agent.dt, uMax = agent.u_max (within which eq. 1 keeps
+/// every action; the task's clip guards its input with the same value).
+/// Throws std::invalid_argument unless agent.u_max is one value; `bounds`
+/// says what it bounds (for the message).
+inline void bindToAgent(const AgentConfig& agent, double& dt, double& uMax,
+                        const std::string& bounds) {
+  const std::vector<double>& u = agent.learner.actor.uMax;
+  if (u.size() != 1)
+    throw std::invalid_argument("agent.u_max must be one value, " + bounds + "; got " +
+                                std::to_string(u.size()));
+  dt = agent.learner.dt;
+  uMax = u[0];
+}
 
 /// The run's settings, as the config's run.* keys (and the flags).
 struct RunConfig {
@@ -207,10 +225,7 @@ inline Eigen::VectorXd toVector(const std::vector<double>& v) {
 template <class Net>
 Net makeNetwork(const std::vector<double>& shape, const AgentConfig& c, const char* which) {
   try {
-    typename Net::Params p;
-    p.maxUnits = c.maxUnits;
-    p.initialCapacity = std::min<Index>(256, c.maxUnits > 0 ? c.maxUnits : 1);
-    return Net(Net::Shape::diagonal(toVector(shape)), Net::OutDimAtCompileTime, p);
+    return Net(Net::Shape::diagonal(toVector(shape)), Net::OutDimAtCompileTime, c.network);
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("agent.") + which + "_shape: " + e.what());
   }
@@ -396,11 +411,27 @@ RunIdentity programIdentity(Setup& setup, const ParameterTable& table, const std
   }
 }
 
-/// The Setup's summary counters so far (kept in checkpoints).
+/// A task that may refuse an action holding a NaN or an infinity and end
+/// the trial on it reports so with nonFiniteAction(); the runner counts
+/// those trials (summary.json's non_finite_action_trials).
+template <class T>
+inline constexpr bool kReportsNonFiniteAction = requires(const T& t) {
+  { t.nonFiniteAction() } -> std::convertible_to<bool>;
+};
+
+/// The run counters the runner itself keeps (across resumes, in checkpoints).
+struct RunnerCounters {
+  std::uint64_t nonFiniteActionTrials = 0;  ///< trials ended by a refused non-finite action
+};
+
+/// The summary counters so far (kept in checkpoints): the runner's, then the Setup's.
 template <class Setup>
 std::vector<std::pair<std::string, std::uint64_t>> runCountersOf(Setup& setup,
-                                                                 typename Setup::TaskType& task) {
+                                                                 typename Setup::TaskType& task,
+                                                                 const RunnerCounters& own) {
   std::vector<std::pair<std::string, std::uint64_t>> c;
+  if constexpr (kReportsNonFiniteAction<typename Setup::TaskType>)
+    c.emplace_back("non_finite_action_trials", own.nonFiniteActionTrials);
   if constexpr (requires { setup.addRunCounters(c, task); }) setup.addRunCounters(c, task);
   return c;
 }
@@ -456,11 +487,12 @@ inline std::filesystem::path openRunFolder(const std::string& outDir, const Chec
 
 /// --resume: loads the checkpoint into the agent and refuses it (naming
 /// every difference) unless the checkpoint, the folder `out` and this
-/// invocation are one run; then restores the Setup's summary counters.
+/// invocation are one run; then restores the summary counters (the
+/// runner's into `own`, the Setup's by its restoreRunCounters).
 template <class Setup, class Agent>
 void resumeRun(Setup& setup, Agent& agent, typename Setup::TaskType& task,
                const std::filesystem::path& out, const RunIdentity& identity, const RunConfig& run,
-               const CheckpointConfig& ckpt) {
+               const CheckpointConfig& ckpt, RunnerCounters& own) {
   std::optional<StartupNote> note(std::in_place, Setup::program,
                                   "reading the checkpoint " + *ckpt.resume);
   CheckpointRunInfo info;
@@ -504,7 +536,7 @@ void resumeRun(Setup& setup, Agent& agent, typename Setup::TaskType& task,
     problems += "\nrun.trials (--trials) = " + std::to_string(run.trials) + ", the run in " +
                 out.string() + " has " + folder.value(kTrialsKey).value_or("nothing") +
                 "; pass --extend-trials to change the length of the run";
-  for (const auto& [name, value] : runCountersOf(setup, task))
+  for (const auto& [name, value] : runCountersOf(setup, task, own))
     if (!info.counters.contains(name))
       problems += "\nthe checkpoint holds no counter." + name + " for summary.json";
   std::optional<io::MonitorLog> keptLog;
@@ -524,6 +556,8 @@ void resumeRun(Setup& setup, Agent& agent, typename Setup::TaskType& task,
                   std::to_string(done) + ", expected trials 1 to " + std::to_string(done);
   }
   if (!problems.empty()) throw UsageError("--resume refused (nothing changed):" + problems);
+  if constexpr (kReportsNonFiniteAction<typename Setup::TaskType>)
+    own.nonFiniteActionTrials = info.counters.at("non_finite_action_trials");
   if constexpr (requires { setup.restoreRunCounters(info.counters); })
     setup.restoreRunCounters(info.counters);
 }
@@ -608,7 +642,8 @@ inline io::MonitorRow monitorRow(const TrialStats& s, bool ok, double t) {
 template <class Setup, class Agent>
 JsonObject runSummary(Setup& setup, Agent& agent, typename Setup::TaskType& task,
                       const std::string& taskName, const RunConfig& run, const SuccessTally& tally,
-                      const EvaluationLog& evaluations, const EvalResult& eval, double wall) {
+                      const EvaluationLog& evaluations, const EvalResult& eval,
+                      const RunnerCounters& own, double wall) {
   JsonObject summary;
   summary.add("program", Setup::program)
       .add("task", taskName)
@@ -641,8 +676,15 @@ JsonObject runSummary(Setup& setup, Agent& agent, typename Setup::TaskType& task
            static_cast<unsigned long long>(agent.criticGrowth().counters().allocations))
       .add("critic_eliminations",
            static_cast<unsigned long long>(agent.criticGrowth().counters().eliminations))
-      .add("skipped_updates", static_cast<unsigned long long>(agent.counters().skippedUpdates))
-      .add("wall_seconds", wall);
+      .add("actor_refused_allocations",
+           static_cast<unsigned long long>(agent.actorNetwork().refusedAllocations()))
+      .add("critic_refused_allocations",
+           static_cast<unsigned long long>(agent.criticNetwork().refusedAllocations()))
+      .add("skipped_updates", static_cast<unsigned long long>(agent.counters().skippedUpdates));
+  if constexpr (kReportsNonFiniteAction<typename Setup::TaskType>)
+    summary.add("non_finite_action_trials",
+                static_cast<unsigned long long>(own.nonFiniteActionTrials));
+  summary.add("wall_seconds", wall);
   if constexpr (requires { setup.addSummary(summary, task); }) setup.addSummary(summary, task);
   if constexpr (requires { setup.addEvaluation(summary, agent); })
     setup.addEvaluation(summary, agent);  // e.g. perturbed-start evaluation
@@ -671,7 +713,8 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
   std::filesystem::path out;
   std::optional<RunFolderLock> lock;
   if (outDir) out = openRunFolder(*outDir, ckpt, lock);
-  if (ckpt.resume) resumeRun(setup, agent, task, out, identity, run, ckpt);
+  RunnerCounters own;
+  if (ckpt.resume) resumeRun(setup, agent, task, out, identity, run, ckpt, own);
   if constexpr (requires {
                   setup.beforeTraining(agent, task, std::optional<std::filesystem::path>{});
                 }) {
@@ -711,7 +754,7 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
   };
   auto checkpointBytes = [&] {
     return withRunIdentity(io::encodeAgentCheckpoint(agent, elapsed()), identity,
-                           runCountersOf(setup, task));
+                           runCountersOf(setup, task, own));
   };
 
   ProgressDisplay display(std::int64_t(agent.counters().trials), run.trials, progress);
@@ -728,6 +771,8 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
   auto onTrial = [&](const TrialStats& s) {
     const bool ok = s.success.value_or(false);
     tally.add(ok, s.trial + 1);
+    if constexpr (kReportsNonFiniteAction<typename Setup::TaskType>)
+      if (task.nonFiniteAction()) ++own.nonFiniteActionTrials;
     if (monitor) monitor->write(monitorRow(s, ok, monitor->elapsed()));
     if constexpr (requires {
                     setup.afterTrial(agent, task, s, std::optional<std::filesystem::path>{});
@@ -751,7 +796,7 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
   const double wall = elapsed();
 
   const JsonObject summary =
-      runSummary(setup, agent, task, taskName, run, tally, evaluations, eval, wall);
+      runSummary(setup, agent, task, taskName, run, tally, evaluations, eval, own, wall);
   if (outDir) writeTextAtomically(out / "summary.json", summary.text());
   std::cout << summary.text();
   return 0;

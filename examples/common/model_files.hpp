@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace aegsbfn::examples {
 
@@ -39,6 +40,20 @@ inline void requireReadableFile(const std::string& key, const std::string& path)
   const bool failed = c == EOF && std::ferror(f) != 0;
   std::fclose(f);
   if (failed) refuse("cannot read the file");
+}
+
+/// Checks the file of config key `key` (requireReadableFile) and parses it
+/// with `read(path)`, a reader that throws std::runtime_error naming the
+/// file and what is wrong in it; that error becomes std::invalid_argument
+/// "KEY: MESSAGE". Returns what `read` returns.
+template <class Read>
+decltype(auto) readModelFile(const std::string& key, const std::string& path, Read&& read) {
+  requireReadableFile(key, path);
+  try {
+    return read(path);
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(key + ": " + e.what());
+  }
 }
 
 }  // namespace aegsbfn::examples

@@ -482,7 +482,7 @@ int main(int argc, char** argv) {
     } catch (const std::runtime_error& e) {
       throw ex::UsageError(e.what());
     }
-    cfg.validate();
+    cfg.resolve();
     const ex::StandUpRunConfig& c = cfg;
     if (c.run.growth == "ae") {
       auto a = ex::makeAgent<ex::StandUpRunConfig, aegsbfn::AeGsbfnGrowth, aegsbfn::AeGsbfnGrowth>(

@@ -55,9 +55,11 @@ struct StandUpRunConfig : StandUpSetup {
     StandUpSetup::declare(t);
   }
 
-  /// Binds the task to the agent (bindTaskToAgent) and validates; throws
-  /// UsageError when a parameter is bad (as aegsbfn-standup refuses it).
-  void validate() {
+  /// Resolves the loaded config into a runnable one: binds the task to the
+  /// agent (bindTaskToAgent: the task's dt and u_max are the agent's) and
+  /// validates it; throws UsageError when a parameter is bad (as
+  /// aegsbfn-standup refuses it).
+  void resolve() {
     try {
       bindTaskToAgent();
       StandUpSetup::validate();

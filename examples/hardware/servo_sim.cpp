@@ -123,7 +123,7 @@ int main(int argc, char** argv) try {
     ex::ParameterTable table;
     cfg.declare(table);
     if (config) table.load(*config);
-    cfg.validate();
+    cfg.resolve();
     const std::vector<std::string> names{"hip_pitch", "knee", "ankle_pitch"};
     const auto map = ex::readJointMap(jointMap.value_or(""), names);
     ids.clear();

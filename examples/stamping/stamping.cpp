@@ -37,6 +37,7 @@
 
 #include "aegsbfn/io/agent_checkpoint.hpp"
 #include "aegsbfn/learning/low_pass_noise.hpp"
+#include "common/episode.hpp"
 #include "common/learning_program.hpp"
 #include "common/model_files.hpp"
 #include "common/trials_csv.hpp"
@@ -116,7 +117,7 @@ struct StampingSetup {
   std::string policy = "learn";
   AgentConfig agent = [] {
     AgentConfig c;  // gamma, alpha, beta, lambda, dt are the paper's (the library's defaults)
-    c.learner.actor.uMax = {2.5e-3};
+    c.learner.actor.uMax = {StampingTask::Params{}.uMax};  // 2.5 mm per step (ours)
     c.actorShape.clear();
     for (int k = 0; k < 10; ++k) c.actorShape.insert(c.actorShape.end(), {2.0, 1.1});
     c.criticShape = c.actorShape;
@@ -136,9 +137,7 @@ struct StampingSetup {
   std::optional<std::string> replay;
   bool visualize = false;
   std::optional<aegsbfn::examples::TrialsCsv> trialsCsv;
-  std::vector<double> times;  // time to fall of every trial of this process
-  std::int64_t fullTrials = 0;
-  std::int64_t nonFiniteTrials = 0;  // trials ended by a non-finite action
+  std::vector<double> times;  // time to fall of every trial of the run (kept rows on --resume)
 
   void declare(ParameterTable& t) {
     t.add("task.model_file", &task.modelFile,
@@ -191,27 +190,16 @@ struct StampingSetup {
   [[nodiscard]] StampingTask makeTask() {
     task.modelFile = aegsbfn::examples::resolvedModelPath(task.modelFile);
     task.gaitFile = aegsbfn::examples::resolvedModelPath(task.gaitFile);
-    const std::vector<double>& uMax = agent.learner.actor.uMax;
-    if (uMax.size() != 1)
-      throw std::invalid_argument("agent.u_max must be one value, got " +
-                                  std::to_string(uMax.size()));
-    task.dt = agent.learner.dt;
-    task.uMax = uMax[0];
+    aegsbfn::examples::bindToAgent(agent, task.dt, task.uMax, "the largest change of p per step");
     if (logEvery < 0)
       throw std::invalid_argument("task.log_every must be >= 0, got " + std::to_string(logEvery));
     task.validate();
-    aegsbfn::examples::requireReadableFile("task.model_file", task.modelFile);
-    aegsbfn::examples::requireReadableFile("task.gait_file", task.gaitFile);
-    try {
-      (void)aegsbfn::readUrdf(task.modelFile);
-    } catch (const std::runtime_error& e) {
-      throw std::invalid_argument(std::string("task.model_file: ") + e.what());
-    }
-    try {
-      (void)aegsbfn::examples::readStampingGait(task.gaitFile, task.dt);
-    } catch (const std::runtime_error& e) {
-      throw std::invalid_argument(std::string("task.gait_file: ") + e.what());
-    }
+    (void)aegsbfn::examples::readModelFile(
+        "task.model_file", task.modelFile,
+        [](const std::string& p) { return aegsbfn::readUrdf(p); });
+    (void)aegsbfn::examples::readModelFile(
+        "task.gait_file", task.gaitFile,
+        [&](const std::string& p) { return aegsbfn::examples::readStampingGait(p, task.dt); });
     StampingTask t(task);
     t.setRecording(true);
     return t;
@@ -251,14 +239,12 @@ struct StampingSetup {
       if (visualize) throw aegsbfn::examples::UsageError("--visualize needs --replay or --policy");
       if (out) {
         trialsCsv.emplace(*out, trialsHeader(), a.counters().trials);  // cut back on --resume
-        // The kept rows' times and outcomes feed the summary's last-100 figures.
+        // The kept rows' times (the fourth column) feed the summary's last-100 mean.
         for (const std::string& line : trialsCsv->keptRows()) {
           std::stringstream row(line);
           std::string cell[4];
           for (auto& c : cell) std::getline(row, c, ',');
           times.push_back(std::stod(cell[3]));
-          if (cell[1] == "stamped") ++fullTrials;
-          if (cell[1] == "non_finite_action") ++nonFiniteTrials;
         }
       }
       return std::nullopt;
@@ -267,21 +253,12 @@ struct StampingSetup {
       throw aegsbfn::examples::UsageError("--replay and --policy " + policy +
                                           " exclude each other");
     if (replay) aegsbfn::io::loadAgentCheckpoint(*replay, a);
-    if (visualize && !t.plant().enableVisualizer())
-      std::cerr << program << ": visualizer unavailable (" << t.plant().visualizerFailure()
-                << "); running headless\n";
-    aegsbfn::RandomStream rng(run.seed, aegsbfn::examples::kEvalStream);
-    StampingTask::State s = t.reset(rng);
-    for (;;) {
-      StampingTask::Action u(0.0);
-      if (replay)
-        u = StampingTask::Action(a.greedyAction(s));
-      else if (policy == "scripted")
-        u = t.idealAction();
-      const auto tr = t.step(u);
-      if (tr.terminal || tr.truncated) break;
-      s = tr.next;
-    }
+    if (visualize) aegsbfn::examples::openVisualizerOrSay(t.plant(), program);
+    (void)aegsbfn::examples::runEpisode(t, run.seed, [&](const StampingTask::State& s) {
+      if (replay) return StampingTask::Action(a.greedyAction(s));
+      if (policy == "scripted") return StampingTask::Action(t.idealAction());
+      return StampingTask::Action(0.0);  // hold
+    });
     const std::string what = replay ? "replay of " + *replay + " (" +
                                           std::to_string(a.counters().trials) + " trials learned)"
                                     : "policy " + policy;
@@ -295,8 +272,6 @@ struct StampingSetup {
     (void)a;
     const std::uint64_t trial = s.trial + 1;
     times.push_back(double(t.steps()) * task.dt);
-    if (t.success()) ++fullTrials;
-    if (t.outcome() == aegsbfn::examples::StampingOutcome::NonFiniteAction) ++nonFiniteTrials;
     if (!out) return;
     if (trialsCsv) trialsCsv->append(trialRow(trial, t));
     const bool every = logEvery > 0 && trial % std::uint64_t(logEvery) == 0;
@@ -346,8 +321,6 @@ struct StampingSetup {
     const aegsbfn::examples::IkCounts ik = runIkCounts(t);
     j.add("trial_seconds", double(t.maxSteps()) * task.dt)
         .add("mean_time_to_fall_last_100", last)
-        .add("full_trials", static_cast<long long>(fullTrials))
-        .add("non_finite_action_trials", static_cast<long long>(nonFiniteTrials))
         .add("ik_solves", static_cast<unsigned long long>(ik.solves))
         .add("ik_not_converged", static_cast<unsigned long long>(ik.notConverged))
         .add("ik_singular", static_cast<unsigned long long>(ik.singular))

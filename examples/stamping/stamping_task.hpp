@@ -62,6 +62,7 @@
 #include "aegsbfn/kinematics/hoap1_legs.hpp"
 #include "aegsbfn/kinematics/position_ik_solver.hpp"
 #include "aegsbfn/kinematics/serial_chain.hpp"
+#include "aegsbfn/learning/actor_critic_params.hpp"
 #include "aegsbfn/learning/task.hpp"
 #include "aegsbfn/simbody/humanoid_plant.hpp"
 #include "aegsbfn/simbody/trajectory_recorder.hpp"
@@ -166,8 +167,11 @@ struct StampingStepLog {
 struct StampingParams {
   std::string modelFile = std::string(AEGSBFN_MODEL_DIR) + "/hoap1/hoap1.urdf";
   std::string gaitFile = std::string(AEGSBFN_MODEL_DIR) + "/hoap1/stamping_gait.csv";
-  double dt = 0.01;             ///< control period, s (the template's row spacing)
-  double uMax = 2.5e-3;         ///< m per step, largest |u|
+  /// Control period, s (the template's row spacing). The program sets it
+  /// from agent.dt; the default is the learner's (the paper's 0.01 s).
+  double dt = ActorCriticParams{}.dt;
+  /// m per step, largest |u| (ours; the program's agent.u_max default is this).
+  double uMax = 2.5e-3;
   double pMax = 0.07;           ///< m, largest |p|
   double waistHeight = 0.2216;  ///< m, pelvis (hip-joint line) above the floor
   /// m, pelvis forward of the ankles (ours: with 0 the robot, whose trunk
@@ -202,16 +206,15 @@ struct StampingParams {
       p.add("waist_height must be in (0.1, 0.237) m (the leg is 0.237 m), got ", waistHeight);
     if (!(std::abs(waistX) < 0.05)) p.add("waist_x must be in (-0.05, 0.05) m, got ", waistX);
     if (!(footY > 0.0 && footY < 0.1)) p.add("foot_y must be in (0, 0.1) m, got ", footY);
-    if (!std::isfinite(rewardWeight)) p.add("reward_weight must be finite, got ", rewardWeight);
-    if (!std::isfinite(fallReward)) p.add("fall_reward must be finite, got ", fallReward);
+    p.requireFinite("reward_weight", rewardWeight);
+    p.requireFinite("fall_reward", fallReward);
     p.requirePositive("max_roll", maxRoll);
     p.requirePositive("max_pitch", maxPitch);
     p.requirePositive("min_waist_height", minWaistHeight);
-    if (!(k0 >= 0.0 && std::isfinite(k0))) p.add("k0 must be finite and >= 0, got ", k0);
+    p.requireNonNegative("k0", k0);
     p.requirePositive("w0", w0);
     p.requirePositive("ik_singular_w", ikSingularW);
-    if (!(legKp >= 0.0 && std::isfinite(legKp)))
-      p.add("leg_kp must be finite and >= 0, got ", legKp);
+    p.requireNonNegative("leg_kp", legKp);
     p.requirePositive("leg_kd", legKd);
     p.throwIfAny();
   }
@@ -245,7 +248,7 @@ class StampingLegIk {
     solver_.chain().computeJacobian(r.q, ws_);
     manipulability_ =
         SingularityRobustInverse<3, 3, double>::manipulability(ws_.jacobian().topRows<3>());
-    if (manipulability_ < solver_.parameters().inverse.w0) ++counts.damped;
+    if (manipulability_ < solver_.params().inverse.w0) ++counts.damped;
     if (manipulability_ < singularW_) ++counts.singular;
     q_ = r.q;
     Eigen::Matrix<double, 6, 1> q;
@@ -281,8 +284,8 @@ class StampingLegIk {
   }
 
  private:
-  static PositionIkParameters params(double k0, double w0) {
-    PositionIkParameters p;
+  static PositionIkParams params(double k0, double w0) {
+    PositionIkParams p;
     p.inverse.k0 = k0;
     p.inverse.w0 = w0;
     p.maxIterations = 100;
@@ -356,11 +359,7 @@ class StampingTask {
     if (!std::isfinite(action[0])) {  // std::clamp would pass a NaN on to p and the IK
       ++steps_;
       outcome_ = StampingOutcome::NonFiniteAction;
-      Transition<State> tr;
-      tr.next = state_;
-      tr.reward = params_.fallReward;
-      tr.terminal = true;
-      return tr;
+      return refusedActionTransition(state_, params_.fallReward);
     }
     double u = std::clamp(action[0], -params_.uMax, params_.uMax);
     if (u != action[0]) ++stats_.actionClips;
@@ -428,6 +427,10 @@ class StampingTask {
   }
 
   [[nodiscard]] bool success() const noexcept { return outcome_ == StampingOutcome::Stamped; }
+  /// True once a step refused a non-finite action (the trial ended on it).
+  [[nodiscard]] bool nonFiniteAction() const noexcept {
+    return outcome_ == StampingOutcome::NonFiniteAction;
+  }
   [[nodiscard]] std::string name() const { return "HOAP1-Stamping"; }
 
   /// The fall test on the current observation (see the file comment).

@@ -23,6 +23,7 @@
 #include "aegsbfn/io/agent_checkpoint.hpp"
 #include "aegsbfn/io/monitor_reader.hpp"
 #include "aegsbfn/learning/success_settling.hpp"
+#include "common/episode.hpp"
 #include "common/learning_program.hpp"
 #include "common/trials_csv.hpp"
 #include "standup/standup_setup.hpp"
@@ -137,29 +138,14 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
         settleCsv.emplace(*out / "settle-greedy.csv", std::ios::app);
       }
       if (visualize) throw aegsbfn::examples::UsageError("--visualize needs --replay");
-      if (out) {
-        trialsCsv.emplace(*out, kTrialsHeader, a.counters().trials);  // cut back on --resume
-        const std::vector<std::string>& kept = trialsCsv->keptRows();
-        for (std::size_t k = 0; k < kept.size(); ++k)  // the outcome is the second column
-          if (kept[k].rfind(std::to_string(k + 1) + ",non_finite_action,", 0) == 0)
-            ++nonFiniteTrials;
-      }
+      if (out) trialsCsv.emplace(*out, kTrialsHeader, a.counters().trials);  // cut back on --resume
       return std::nullopt;
     }
     aegsbfn::io::loadAgentCheckpoint(*replay, a);
-    if (visualize && !t.plant().enableVisualizer())
-      std::cerr << program << ": visualizer unavailable (" << t.plant().visualizerFailure()
-                << "); running headless\n";
-    aegsbfn::RandomStream rng(run.seed, aegsbfn::examples::kEvalStream);
-    StandUpTask::State s = t.reset(rng);
-    double total = 0.0;
-    for (;;) {
-      const StandUpTask::Action u(a.greedyAction(s));
-      const auto tr = t.step(u);
-      total += tr.reward;
-      if (tr.terminal || tr.truncated) break;
-      s = tr.next;
-    }
+    if (visualize) aegsbfn::examples::openVisualizerOrSay(t.plant(), program);
+    const double total = aegsbfn::examples::runEpisode(t, run.seed, [&](const auto& s) {
+                           return a.greedyAction(s);
+                         }).totalReturn;
     std::filesystem::path csv = "replay.csv";
     if (out) {
       std::filesystem::create_directories(*out);
@@ -183,7 +169,6 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
     const std::uint64_t trial = s.trial + 1;
     const bool first = s.success.value_or(false) && !firstSuccess;
     if (first) firstSuccess = trial;
-    if (t.outcome() == StandUpOutcome::NonFiniteAction) ++nonFiniteTrials;
     if (out) {
       if (trialsCsv) {
         const auto w = a.actorNetwork().weightMatrix();
@@ -205,20 +190,6 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
     a.noise().setTrialScale(settling->scale());
   }
 
-  /// One greedy trial (no noise, no learning) from the start; returns the
-  /// states s(0) .. s(T) it visited.
-  template <class Agent>
-  std::vector<StandUpTask::State> greedyStates(Agent& a, StandUpTask& t) {
-    aegsbfn::RandomStream rng(run.seed, aegsbfn::examples::kEvalStream);
-    std::vector<StandUpTask::State> states{t.reset(rng)};
-    for (;;) {
-      const auto tr = t.step(StandUpTask::Action(a.greedyAction(states.back())));
-      if (tr.terminal || tr.truncated) break;
-      states.push_back(tr.next);
-    }
-    return states;
-  }
-
   /// --inspect: see addFlags. The standing state s* is the last state of
   /// the greedy trial of the first checkpoint whose greedy trial stands (of
   /// the last checkpoint when none does). "Near s*": a_i(s*) >= a_min, the
@@ -238,7 +209,9 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
     for (const std::string& file : inspect) {
       aegsbfn::io::loadAgentCheckpoint(file, a);
       Pass p;
-      p.states = greedyStates(a, t);
+      p.states = aegsbfn::examples::runEpisode(t, run.seed, [&](const auto& s) {
+                   return a.greedyAction(s);
+                 }).states;
       p.outcome = t.outcome();
       p.longestStanding = double(t.trialStats().longestStanding) * task.dt;
       passes.push_back(std::move(p));
@@ -403,13 +376,10 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
     if (c.at("first_success_trial") > 0) firstSuccess = c.at("first_success_trial");
   }
   std::uint64_t clipsBefore = 0, clampsBefore = 0;
-  /// Learning trials ended by a non-finite action (after --resume: from the kept trials.csv).
-  std::uint64_t nonFiniteTrials = 0;
 
   void addSummary(JsonObject& j, const StandUpTask& t) const {
     j.add("action_clips", static_cast<unsigned long long>(clipsBefore + t.actionClips()))
         .add("target_clamps", static_cast<unsigned long long>(clampsBefore + t.targetClamps()))
-        .add("non_finite_action_trials", static_cast<unsigned long long>(nonFiniteTrials))
         .add("noise", noise.v1 > noise.v0 ? "low-pass Gaussian, value-scaled" : "low-pass Gaussian")
         .add("noise_trial_scale", settling ? settling->scale() : 1.0);
   }

@@ -165,14 +165,7 @@ struct StandUpSetup {
   /// std::invalid_argument unless agent.u_max is one value (the bound of
   /// every joint's target change).
   void bindTaskToAgent() {
-    const std::vector<double>& uMax = agent.learner.actor.uMax;
-    if (uMax.size() != 1)
-      throw std::invalid_argument(
-          "agent.u_max must be one value, the largest target change per "
-          "step of every joint; got " +
-          std::to_string(uMax.size()));
-    task.dt = agent.learner.dt;
-    task.uMax = uMax[0];
+    bindToAgent(agent, task.dt, task.uMax, "the largest target change per step of every joint");
   }
 
   /// Throws std::invalid_argument when a task.* parameter is bad or a model
@@ -197,13 +190,8 @@ struct StandUpSetup {
     task.chairUrdf = resolvedModelPath(task.chairUrdf);
     validate();
     for (const auto& [key, path] : {std::pair{"task.model_file", &task.robotUrdf},
-                                    std::pair{"task.chair_file", &task.chairUrdf}}) {
-      try {
-        (void)readUrdf(*path);
-      } catch (const std::runtime_error& e) {
-        throw std::invalid_argument(std::string(key) + ": " + e.what());
-      }
-    }
+                                    std::pair{"task.chair_file", &task.chairUrdf}})
+      (void)readModelFile(key, *path, [](const std::string& p) { return readUrdf(p); });
     return StandUpTask(task);
   }
 

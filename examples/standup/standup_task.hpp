@@ -58,6 +58,8 @@
 #include "aegsbfn/core/error.hpp"
 #include "aegsbfn/core/random.hpp"
 #include "aegsbfn/core/types.hpp"
+#include "aegsbfn/learning/actor_critic_params.hpp"
+#include "aegsbfn/learning/gullapalli_actor.hpp"
 #include "aegsbfn/learning/task.hpp"
 #include "aegsbfn/simbody/sagittal_humanoid.hpp"
 #include "aegsbfn/simbody/trajectory_recorder.hpp"
@@ -145,9 +147,13 @@ struct StandUpTrialStats {
 struct StandUpParams {
   std::string robotUrdf = std::string(AEGSBFN_MODEL_DIR) + "/hoap1/hoap1.urdf";
   std::string chairUrdf = std::string(AEGSBFN_MODEL_DIR) + "/hoap1/chair.urdf";
-  double dt = 0.01;                       ///< control period, s (the plant's control step)
-  double trialSeconds = 10.0;             ///< t_total, s
-  double uMax = std::numbers::pi / 36.0;  ///< largest target change per step, rad
+  /// Control period, s (the plant's control step). The programs set it
+  /// from agent.dt; the default is the learner's (the paper's 0.01 s).
+  double dt = ActorCriticParams{}.dt;
+  double trialSeconds = 10.0;  ///< t_total, s
+  /// Largest target change per step, rad. The programs set it from
+  /// agent.u_max; the default is the learner's (the paper's pi/36).
+  double uMax = GullapalliParams{}.uMax.front();
   /// Seated start: hip pitch, knee, ankle pitch (rad). The feet are drawn
   /// back (knee 110 deg, ankle -20 deg): with the shank vertical (knee 90
   /// deg, ankle 0) no motion within the torque limits rises from the seat.
@@ -199,50 +205,37 @@ struct StandUpParams {
     p.requirePositive("dt", dt);
     p.requirePositive("trial_seconds", trialSeconds);
     p.requirePositive("u_max", uMax);
-    if (startAngles.size() != 3)
-      p.add("start_angles must hold 3 angles (hip, knee, ankle), got ", startAngles.size());
-    for (double a : startAngles)
-      if (!std::isfinite(a)) p.add("start_angles must be finite, got ", a);
+    p.requireSize("start_angles", startAngles, 3, "angles (hip, knee, ankle)");
+    p.requireAllFinite("start_angles", startAngles);
     if (!(seatHeight >= 0.0 && std::isfinite(seatHeight)))
       p.add("seat_height must be finite and >= 0 (0: the chair file's), got ", seatHeight);
-    if (!std::isfinite(startHipX)) p.add("start_hip_x must be finite, got ", startHipX);
-    if (startTargetOffset.size() != 3)
-      p.add("start_target_offset must hold 3 angles (hip, knee, ankle), got ",
-            startTargetOffset.size());
-    for (double a : startTargetOffset)
-      if (!std::isfinite(a)) p.add("start_target_offset must be finite, got ", a);
-    if (!std::isfinite(startTrunkPitch))
-      p.add("start_trunk_pitch must be finite, got ", startTrunkPitch);
+    p.requireFinite("start_hip_x", startHipX);
+    p.requireSize("start_target_offset", startTargetOffset, 3, "angles (hip, knee, ankle)");
+    p.requireAllFinite("start_target_offset", startTargetOffset);
+    p.requireFinite("start_trunk_pitch", startTrunkPitch);
     p.requirePositive("l_down", lDown);
     if (!(lStand > lDown && std::isfinite(lStand)))
       p.add("l_stand must be finite and > l_down = ", lDown, ", got ", lStand);
-    if (!std::isfinite(heightWeight)) p.add("height_weight must be finite, got ", heightWeight);
-    if (!std::isfinite(fallReward)) p.add("fall_reward must be finite, got ", fallReward);
-    if (!std::isfinite(stepBonus)) p.add("step_bonus must be finite, got ", stepBonus);
+    p.requireFinite("height_weight", heightWeight);
+    p.requireFinite("fall_reward", fallReward);
+    p.requireFinite("step_bonus", stepBonus);
     p.requirePositive("max_forward_pitch", maxForwardPitch);
     p.requirePositive("max_backward_pitch", maxBackwardPitch);
     p.requirePositive("success_tolerance", successTolerance);
-    if (servoKp.size() != 3)
-      p.add("servo_kp must hold 3 gains (hip, knee, ankle), got ", servoKp.size());
-    if (servoKd.size() != 3)
-      p.add("servo_kd must hold 3 gains (hip, knee, ankle), got ", servoKd.size());
-    for (double k : servoKp)
-      if (!(k >= 0.0 && std::isfinite(k))) p.add("servo_kp must be finite and >= 0, got ", k);
-    for (double k : servoKd)
-      if (!(k > 0.0 && std::isfinite(k))) p.add("servo_kd must be finite and > 0, got ", k);
+    p.requireSize("servo_kp", servoKp, 3, "gains (hip, knee, ankle)");
+    p.requireSize("servo_kd", servoKd, 3, "gains (hip, knee, ankle)");
+    for (double k : servoKp) p.requireNonNegative("servo_kp", k);
+    for (double k : servoKd) p.requirePositive("servo_kd", k);
     for (const auto& [name, range] :
          {std::pair{"target_lower", &targetLower}, std::pair{"target_upper", &targetUpper}}) {
       if (!range->empty() && range->size() != 3)
         p.add(name, " must be empty (the joint limits) or hold 3 angles (hip, knee, ankle), got ",
               range->size());
-      for (double a : *range)
-        if (!std::isfinite(a)) p.add(name, " must be finite, got ", a);
+      p.requireAllFinite(name, *range);
     }
-    if (!std::isfinite(pushForce)) p.add("push_force must be finite, got ", pushForce);
-    if (!(pushStart >= 0.0 && std::isfinite(pushStart)))
-      p.add("push_start must be finite and >= 0, got ", pushStart);
-    if (!(pushSeconds >= 0.0 && std::isfinite(pushSeconds)))
-      p.add("push_seconds must be finite and >= 0, got ", pushSeconds);
+    p.requireFinite("push_force", pushForce);
+    p.requireNonNegative("push_start", pushStart);
+    p.requireNonNegative("push_seconds", pushSeconds);
     if (!(balanceSeconds >= 0.0 && balanceSeconds <= trialSeconds))
       p.add("balance_seconds must be in [0, trial_seconds = ", trialSeconds, "], got ",
             balanceSeconds);
@@ -285,11 +278,9 @@ struct StandUpPerturbationParams {
     for (const auto& [name, v] :
          {std::pair{"joint_angle", jointAngle}, std::pair{"seat_height", seatHeight},
           std::pair{"trunk_pitch", trunkPitch}, std::pair{"push_force", pushForce}})
-      if (!(v >= 0.0 && std::isfinite(v))) p.add(name, " must be finite and >= 0, got ", v);
-    if (!(pushStart >= 0.0 && std::isfinite(pushStart)))
-      p.add("push_start must be finite and >= 0, got ", pushStart);
-    if (!(pushSeconds >= 0.0 && std::isfinite(pushSeconds)))
-      p.add("push_seconds must be finite and >= 0, got ", pushSeconds);
+      p.requireNonNegative(name, v);
+    p.requireNonNegative("push_start", pushStart);
+    p.requireNonNegative("push_seconds", pushSeconds);
     p.throwIfAny();
   }
 };
@@ -382,11 +373,7 @@ class StandUpTask {
     if (!action.allFinite()) {  // std::clamp would pass a NaN on to the targets
       ++steps_;
       status_ = StandUpStatus::NonFiniteAction;
-      Transition<State> tr;
-      tr.next = state_;
-      tr.reward = params_.fallReward;
-      tr.terminal = true;
-      return tr;
+      return refusedActionTransition(state_, params_.fallReward);
     }
     Eigen::Vector3d u;
     for (Index j = 0; j < 3; ++j) {
@@ -438,6 +425,10 @@ class StandUpTask {
 
   /// The trial that just ended succeeded (see the file comment).
   [[nodiscard]] bool success() const noexcept { return status_ == StandUpStatus::Stood; }
+  /// True once a step refused a non-finite action (the trial ended on it).
+  [[nodiscard]] bool nonFiniteAction() const noexcept {
+    return status_ == StandUpStatus::NonFiniteAction;
+  }
   [[nodiscard]] std::string name() const { return "HOAP1-StandUp"; }
 
   /// The reward of a step that does not fall, at chest height y (m).

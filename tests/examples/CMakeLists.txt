@@ -33,13 +33,15 @@ if(TARGET aegsbfn::simbody)
   target_include_directories(test_standup PRIVATE ${PROJECT_SOURCE_DIR}/examples)
   target_compile_definitions(test_standup PRIVATE
     AEGSBFN_STANDUP_EXE="$<TARGET_FILE:aegsbfn-standup>"
-    AEGSBFN_STANDUP_RUNS_EXE="$<TARGET_FILE:aegsbfn-standup-runs>")
-  add_dependencies(test_standup aegsbfn-standup aegsbfn-standup-runs)
+    AEGSBFN_RUNS_EXE="$<TARGET_FILE:aegsbfn-runs>")
+  add_dependencies(test_standup aegsbfn-standup aegsbfn-runs)
   aegsbfn_add_test(test_stamping SOURCES test_stamping.cpp
                    LIBS aegsbfn_examples_common aegsbfn::simbody LABELS unit simbody)
   target_include_directories(test_stamping PRIVATE ${PROJECT_SOURCE_DIR}/examples)
-  target_compile_definitions(test_stamping PRIVATE AEGSBFN_STAMPING_EXE="$<TARGET_FILE:aegsbfn-stamping>")
-  add_dependencies(test_stamping aegsbfn-stamping)
+  target_compile_definitions(test_stamping PRIVATE
+    AEGSBFN_STAMPING_EXE="$<TARGET_FILE:aegsbfn-stamping>"
+    AEGSBFN_RUNS_EXE="$<TARGET_FILE:aegsbfn-runs>")
+  add_dependencies(test_stamping aegsbfn-stamping aegsbfn-runs)
   aegsbfn_add_test(test_stamping_learning SOURCES test_stamping_learning.cpp LABELS long examples simbody)
   target_compile_definitions(test_stamping_learning PRIVATE AEGSBFN_STAMPING_EXE="$<TARGET_FILE:aegsbfn-stamping>")
   add_dependencies(test_stamping_learning aegsbfn-stamping)

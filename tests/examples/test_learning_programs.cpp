@@ -3,10 +3,12 @@
 // handling (non-zero exit, no --out folder) and the run outputs.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -15,6 +17,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "aegsbfn/learning/train.hpp"
+#include "aegsbfn/learning/white_gaussian_noise.hpp"
 #include "classic/maze_setup.hpp"
 #include "classic/mountaincar_setup.hpp"
 #include "classic/pendulum_setup.hpp"
@@ -471,6 +474,101 @@ TEST_CASE("aegsbfn-pendulum: --resume from a checkpoint repeats the uninterrupte
   fs::remove_all(a);
 }
 #endif
+
+namespace {
+
+// A task that refuses the first action of some trials, as a task refuses an
+// action holding a NaN (the agent's actions are finite, so the refusal is
+// drawn from the trial's reset stream: the same trials in a resumed run).
+class RefusingTask {
+ public:
+  using State = Eigen::Matrix<double, 1, 1>;
+  using Action = Eigen::Matrix<double, 1, 1>;
+  State reset(RandomStream& rng) {
+    refuse_ = rng.uniform() < 0.4;
+    refused_ = false;
+    steps_ = 0;
+    return State::Zero();
+  }
+  Transition<State> step(const Action& u) {
+    ++steps_;
+    if (refuse_) {
+      refused_ = true;
+      return refusedActionTransition(State(State::Zero()), -1.0);
+    }
+    Transition<State> tr;
+    tr.next = State(u);
+    tr.reward = -std::abs(u[0]);
+    tr.truncated = steps_ >= 5;
+    return tr;
+  }
+  [[nodiscard]] bool nonFiniteAction() const noexcept { return refused_; }
+
+ private:
+  bool refuse_ = false, refused_ = false;
+  int steps_ = 0;
+};
+
+struct RefusingSetup {
+  using TaskType = RefusingTask;
+  using Noise = WhiteGaussianNoise;
+  static constexpr int StateDim = 1;
+  static constexpr int ActionDim = 1;
+  static constexpr const char* program = "refusing-task";
+  static constexpr const char* summary = "a test task that refuses some actions";
+  AgentConfig agent;
+  RunConfig run;
+  Noise::Params noise;
+  void declare(ParameterTable&) {}
+  [[nodiscard]] RefusingTask makeTask() const { return {}; }
+};
+
+// The trials the task refused, drawn as RefusingTask::reset draws them.
+std::uint64_t refusedTrials(std::uint64_t seed, std::uint64_t trials) {
+  const RandomStream root(seed, kTaskResetStream);
+  std::uint64_t n = 0;
+  for (std::uint64_t k = 0; k < trials; ++k) {
+    RandomStream rng = root.split(k);
+    n += rng.uniform() < 0.4 ? 1 : 0;
+  }
+  return n;
+}
+
+int runRefusing(const std::vector<std::string>& args) {
+  std::vector<std::string> all{"refusing-task"};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  std::ostringstream sink;  // summary.json on stdout
+  std::streambuf* old = std::cout.rdbuf(sink.rdbuf());
+  const int status = runLearningProgram<RefusingSetup>(int(argv.size()), argv.data());
+  std::cout.rdbuf(old);
+  return status;
+}
+
+}  // namespace
+
+TEST_CASE("Learning programs: trials a task ends on a refused action are counted across resumes",
+          "[programs][cli]") {
+  const std::uint64_t expected = refusedTrials(4, 12);
+  REQUIRE(expected > 0);
+  REQUIRE(expected < 12);
+  REQUIRE(refusedTrials(4, 4) > 0);  // the resume from trial 4 has a count to carry
+  const fs::path a = freshDir("refusing");
+  REQUIRE(runRefusing({"--seed", "4", "--trials", "12", "--eval", "0", "--checkpoint-every", "4",
+                       "--out", a.string()}) == 0);
+  CHECK(YAML::LoadFile((a / "summary.json").string())["non_finite_action_trials"]
+            .as<std::uint64_t>() == expected);
+  const fs::path ckpt = a / "checkpoints" / "checkpoint-0000000004.aegc";
+  REQUIRE(fs::exists(ckpt));
+  REQUIRE(runRefusing({"--config", (a / "config.yaml").string(), "--resume", ckpt.string(), "--out",
+                       a.string()}) == 0);
+  const YAML::Node s = YAML::LoadFile((a / "summary.json").string());
+  CHECK(s["trials"].as<int>() == 12);
+  CHECK(s["non_finite_action_trials"].as<std::uint64_t>() == expected);
+  CHECK(s["actor_refused_allocations"].as<std::uint64_t>() == 0);
+  fs::remove_all(a);
+}
 
 #ifdef AEGSBFN_MOUNTAINCAR_EXE
 TEST_CASE("aegsbfn-mountaincar: 30 seeded trials reach the goal", "[programs][learning]") {

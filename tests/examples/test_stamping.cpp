@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "stamping/stamping_gait.hpp"
 #include "stamping/stamping_task.hpp"
 
@@ -362,7 +364,8 @@ TEST_CASE("aegsbfn-stamping: the baselines, a short run's outputs and bad input"
   std::stringstream summary;
   summary << sj.rdbuf();
   CHECK_THAT(summary.str(), Catch::Contains("\"mean_time_to_fall_last_100\""));
-  CHECK_THAT(summary.str(), Catch::Contains("\"full_trials\""));
+  CHECK_THAT(summary.str(), Catch::Contains("\"successes\": 0"));  // trials that stamped 17.9 s
+  CHECK_THAT(summary.str(), Catch::Contains("\"non_finite_action_trials\": 0"));
   CHECK_THAT(summary.str(), Catch::Contains("\"ik_not_converged\": 0"));
   // The l column of monitor.csv is the steps survived = trials.csv's steps.
   const auto mon = lines(learn / "monitor.csv");
@@ -443,4 +446,26 @@ TEST_CASE(
                                             (models / "short.csv").string()));
   CHECK_FALSE(fs::exists(none));
   for (const fs::path& p : {models, a, b, log}) fs::remove_all(p);
+}
+
+TEST_CASE("aegsbfn-runs: the stamping's repetitions, one folder per (seed, method)",
+          "[stamping][program]") {
+  const fs::path out = freshDir("runs"), log = out.string() + ".stdout";
+  const std::string cmd = std::string(AEGSBFN_RUNS_EXE) +
+                          " --program aegsbfn-stamping --seeds 3-4 --methods ae,a --jobs 2 --out " +
+                          out.string() + " -- --trials 1 --eval 0 >" + log.string() + " 2>&1";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  for (const char* method : {"ae", "a"})
+    for (int seed : {3, 4}) {
+      const fs::path dir = out / method / ("seed-00" + std::to_string(seed));
+      INFO(dir.string());
+      const YAML::Node summary = YAML::LoadFile((dir / "summary.json").string());  // JSON is YAML
+      CHECK(summary["program"].as<std::string>() == "aegsbfn-stamping");
+      CHECK(summary["growth"].as<std::string>() == std::string(method));
+      CHECK(summary["seed"].as<int>() == seed);
+      CHECK(summary["trials"].as<int>() == 1);
+      CHECK(lines(dir / "trials.csv").size() == 2);
+    }
+  fs::remove_all(out);
+  fs::remove(log);
 }

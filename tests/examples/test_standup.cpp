@@ -843,12 +843,13 @@ TEST_CASE("aegsbfn-standup: a short run writes every output, --resume continues 
   fs::remove_all(b);
 }
 
-TEST_CASE("aegsbfn-standup-runs: one folder per (seed, method), seed-major, a rerun skips them",
+TEST_CASE("aegsbfn-runs: one folder per (seed, method), seed-major, a rerun skips them",
           "[standup][program]") {
   const fs::path out = freshDir("runs"), log = out.string() + ".stdout";
   const auto sweep = [&](const std::string& flags) {
-    const std::string cmd = std::string(AEGSBFN_STANDUP_RUNS_EXE) + " " + flags + " --out " +
-                            out.string() + " -- --trials 2 --eval 0 >" + log.string() + " 2>&1";
+    const std::string cmd = std::string(AEGSBFN_RUNS_EXE) + " --program aegsbfn-standup " + flags +
+                            " --out " + out.string() + " -- --trials 2 --eval 0 >" + log.string() +
+                            " 2>&1";
     const int status = std::system(cmd.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   };
@@ -879,7 +880,15 @@ TEST_CASE("aegsbfn-standup-runs: one folder per (seed, method), seed-major, a re
   }
   CHECK(skipped == 4);
   CHECK(sweep("--seeds 0-1 --methods ae,bogus") == 2);
-  CHECK(lines(log).at(0) == "aegsbfn-standup-runs: --methods: expected ae, a or none, got 'bogus'");
+  CHECK(lines(log).at(0) == "aegsbfn-runs: --methods: expected ae, a or none, got 'bogus'");
+  // A program that is not there is refused before any run starts.
+  const int missing =
+      std::system((std::string(AEGSBFN_RUNS_EXE) + " --program aegsbfn-nothing --out " +
+                   out.string() + "-none >" + log.string() + " 2>&1")
+                      .c_str());
+  CHECK((WIFEXITED(missing) && WEXITSTATUS(missing) == 2));
+  CHECK_THAT(lines(log).at(0), Catch::StartsWith("aegsbfn-runs: --program: no aegsbfn-nothing"));
+  CHECK_FALSE(fs::exists(out.string() + "-none"));
   fs::remove_all(out);
   fs::remove(log);
 }
@@ -896,9 +905,9 @@ TEST_CASE("aegsbfn-standup-runs: one folder per (seed, method), seed-major, a re
 TEST_CASE("aegsbfn-standup: with its defaults AE-GSBFN learns to rise within 1000 trials",
           "[standup][program][learning]") {
   const fs::path out = freshDir("learn"), log = out.string() + ".stdout";
-  const std::string cmd = std::string(AEGSBFN_STANDUP_RUNS_EXE) +
-                          " --seeds 0-3 --methods ae --jobs 2 --out " + out.string() +
-                          " -- --trials 1000 --eval 0 >" + log.string() + " 2>&1";
+  const std::string cmd = std::string(AEGSBFN_RUNS_EXE) +
+                          " --program aegsbfn-standup --seeds 0-3 --methods ae --jobs 2 --out " +
+                          out.string() + " -- --trials 1000 --eval 0 >" + log.string() + " 2>&1";
   REQUIRE(std::system(cmd.c_str()) == 0);
   double gain = 0.0;
   for (int seed = 0; seed < 4; ++seed) {

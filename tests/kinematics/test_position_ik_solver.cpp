@@ -27,7 +27,7 @@ TEMPLATE_LIST_TEST_CASE("Position IK reaches seeded targets across the HOAP-1 le
   using Scalar = typename TestType::Scalar;
   constexpr int D = TestType::StateDim;
   RandomStream rng(aegsbfn::test::testSeed(631));
-  PositionIkParameters params;
+  PositionIkParams params;
   params.tolerance = std::is_same_v<Scalar, float> ? 1e-4 : 1e-5;
   params.maxIterations = 1000;
   for (LegSide side : {LegSide::Left, LegSide::Right})
@@ -141,7 +141,7 @@ TEST_CASE("Position IK stalls, within the limits, when the limits block the targ
 }
 
 TEST_CASE("Position IK stops at the iteration cap and says so", "[kinematics][ik]") {
-  PositionIkParameters params;
+  PositionIkParams params;
   params.maxIterations = 2;
   params.maxTaskStep = 0.001;
   const PositionIkSolver<6> solver(hoap1LegChain(LegSide::Left, LegDirection::PelvisToFoot),
@@ -161,13 +161,13 @@ TEST_CASE("Position IK stops at the iteration cap and says so", "[kinematics][ik
   const auto withRestarts = solver.solve(Eigen::Vector3d(0.03, 0.039, -0.2), q0);
   CHECK_FALSE(withRestarts.converged);
   CHECK(withRestarts.reason == IkStopReason::IterationLimit);
-  CHECK(withRestarts.iterations == 2 * (1 + PositionIkParameters{}.restarts));
+  CHECK(withRestarts.iterations == 2 * (1 + PositionIkParams{}.restarts));
 }
 
 TEST_CASE("Position IK reports the manipulability at q0 when q0 already meets the target",
           "[kinematics][ik]") {
   const auto leg = hoap1LegChain(LegSide::Left, LegDirection::PelvisToFoot);
-  const PositionIkSolver<6> solver(leg, PositionIkParameters{});
+  const PositionIkSolver<6> solver(leg, PositionIkParams{});
   Vector<double, 6> q0;
   q0 << 0.0, 0.05, -0.35, 0.7, -0.35, -0.05;
   auto ws = leg.makeWorkspace();
@@ -183,14 +183,14 @@ TEST_CASE("Position IK reports the manipulability at q0 when q0 already meets th
 }
 
 TEST_CASE("Position IK parameters and inputs are validated", "[kinematics][ik]") {
-  PositionIkParameters bad;
+  PositionIkParams bad;
   bad.maxIterations = 0;
   bad.tolerance = -1;
   bad.maxJointStep = std::numeric_limits<double>::quiet_NaN();
   bad.inverse.k0 = -0.5;
   const auto leg = hoap1LegChain(LegSide::Left, LegDirection::PelvisToFoot);
   REQUIRE_THROWS_WITH(PositionIkSolver<6>(leg, bad),
-                      Catch::StartsWith("PositionIkParameters: ") &&
+                      Catch::StartsWith("PositionIkParams: ") &&
                           Catch::Contains("maxIterations must be >= 1, got 0") &&
                           Catch::Contains("tolerance must be finite and > 0, got -1") &&
                           Catch::Contains("maxJointStep must be finite and > 0, got nan") &&

@@ -49,7 +49,7 @@ TEMPLATE_LIST_TEST_CASE("SR step equals the Moore-Penrose step when w >= w0", "[
   auto ws = leg.makeWorkspace();
   // The leg's w (m^3) mostly lies below the paper's w0 = 0.003 (docs/kinematics.md), so a
   // smaller w0 leaves most configurations undamped here.
-  SingularityRobustParameters params;
+  SingularityRobustParams params;
   params.w0 = 2e-4;
   const SingularityRobustInverse<3, D, Scalar> sr(params);
   int tested = 0;
@@ -83,7 +83,7 @@ TEMPLATE_LIST_TEST_CASE("SR step equals J^T (J J^T + k I)^-1 dP from a JacobiSVD
   RandomStream rng(aegsbfn::test::testSeed(622));
   const auto leg = aegsbfn::test::hoap1Leg<D, Scalar>(LegSide::Right, LegDirection::FootToPelvis);
   auto ws = leg.makeWorkspace();
-  SingularityRobustParameters params;
+  SingularityRobustParams params;
   params.k0 = 0.02;
   params.w0 = 0.02;  // above every w of the leg: the damping always acts
   const SingularityRobustInverse<3, D, Scalar> sr(params);
@@ -205,9 +205,9 @@ TEST_CASE("SR parameters are validated with one message", "[kinematics][sr]") {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   REQUIRE_THROWS_WITH(
       (SingularityRobustInverse<3, 6>({-0.1, 0.003})),
-      "SingularityRobustParameters: k0 must be finite and >= 0, got -0.10000000000000001");
+      "SingularityRobustParams: k0 must be finite and >= 0, got -0.10000000000000001");
   REQUIRE_THROWS_WITH((SingularityRobustInverse<3, 6>({0.01, 0.0})),
-                      "SingularityRobustParameters: w0 must be finite and > 0, got 0");
+                      "SingularityRobustParams: w0 must be finite and > 0, got 0");
   REQUIRE_THROWS_WITH((SingularityRobustInverse<3, 6>({nan, nan})),
                       Catch::Contains("k0 must be finite and >= 0, got nan") &&
                           Catch::Contains("; w0 must be finite and > 0, got nan"));

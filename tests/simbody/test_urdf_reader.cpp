@@ -20,7 +20,8 @@ std::string fixture(const std::string& name) {
 }
 
 const char* const kInertial =
-    R"(<inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>)";
+    R"(<inertial><mass value="1"/)"
+    R"(><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>)";
 
 /// A valid two-link robot with `extra` spliced in before </robot>.
 std::string robotWith(
@@ -71,7 +72,9 @@ TEST_CASE("parseUrdf: a hand-written URDF round-trips to exactly the expected Ro
     </collision>
   </link>
   <link name="arm">
-    <inertial><mass value="0.5"/><inertia ixx="1e-3" ixy="0" ixz="0" iyy="2E-3" iyz="0" izz="2.5e-3"/></inertial>
+    <inertial>
+      <mass value="0.5"/><inertia ixx="1e-3" ixy="0" ixz="0" iyy="2E-3" iyz="0" izz="2.5e-3"/>
+    </inertial>
   </link>
   <link name="tip"/>
   <joint name="shoulder" type="revolute">
@@ -93,7 +96,9 @@ TEST_CASE("parseUrdf: a hand-written URDF round-trips to exactly the expected Ro
     <limit effort="1" velocity="2"/>
   </joint>
   <link name="hand">
-    <inertial><mass value="0.1"/><inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial>
+    <inertial>
+      <mass value="0.1"/><inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/>
+    </inertial>
   </link>
   <gazebo reference="base"><mu1>0.8</mu1></gazebo>
 </robot>)";
@@ -255,23 +260,25 @@ TEST_CASE("parseUrdf: inertial rules", "[urdf][reader]") {
   auto withArmInertial = [](const std::string& inertial) {
     return std::string(R"(<robot name="r"><link name="base">)") + kInertial +
            R"(</link><link name="arm">)" + inertial +
-           R"(</link><joint name="j" type="fixed"><parent link="base"/><child link="arm"/></joint></robot>)";
+           R"(</link><joint name="j" type="fixed"><parent link="base"/><child link="arm"/)"
+           R"(></joint></robot>)";
   };
   requireFailure(
-      withArmInertial(
-          R"(<inertial><mass value="0"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>)"),
+      withArmInertial(R"(<inertial><mass value="0"/)"
+                      R"(><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>)"),
       {"link 'arm'", "mass must be finite and > 0, got 0"});
   requireFailure(
-      withArmInertial(
-          R"(<inertial><mass value="1"/><inertia ixx="1" ixy="2" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>)"),
+      withArmInertial(R"(<inertial><mass value="1"/)"
+                      R"(><inertia ixx="1" ixy="2" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>)"),
       {"link 'arm'", "not positive definite"});
   requireFailure(
-      withArmInertial(
-          R"(<inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="3"/></inertial>)"),
+      withArmInertial(R"(<inertial><mass value="1"/)"
+                      R"(><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="3"/></inertial>)"),
       {"link 'arm'", "triangle inequality"});
   requireFailure(
       withArmInertial(
-          R"(<inertial><mass value="1"/><inertia ixx="1" ixy="0" iyy="1" iyz="0" izz="1"/></inertial>)"),
+          R"(<inertial><mass value="1"/><inertia ixx="1" ixy="0" iyy="1" iyz="0" izz="1"/)"
+          R"(></inertial>)"),
       {"link 'arm'", "<inertia> is missing the required attribute 'ixz'"});
   requireFailure(
       withArmInertial(
@@ -285,11 +292,11 @@ TEST_CASE("parseUrdf: inertial rules", "[urdf][reader]") {
   // ... but not as the root, nor as the parent of a revolute joint.
   requireFailure(R"(<robot name="r"><link name="base"/></robot>)",
                  {"link 'base'", "the root link needs mass"});
-  requireFailure(
-      withArmInertial("").substr(0, withArmInertial("").size() - 8) + R"(<link name="hand">)" +
-          kInertial +
-          R"(</link><joint name="wrist" type="revolute"><parent link="arm"/><child link="hand"/><limit effort="1" velocity="1"/></joint></robot>)",
-      {"link 'arm'", "parent of revolute joint 'wrist'"});
+  requireFailure(withArmInertial("").substr(0, withArmInertial("").size() - 8) +
+                     R"(<link name="hand">)" + kInertial +
+                     R"(</link><joint name="wrist" type="revolute"><parent link="arm"/)"
+                     R"(><child link="hand"/><limit effort="1" velocity="1"/></joint></robot>)",
+                 {"link 'arm'", "parent of revolute joint 'wrist'"});
 }
 
 TEST_CASE("parseUrdf: collision geometry rules", "[urdf][reader]") {
@@ -298,8 +305,8 @@ TEST_CASE("parseUrdf: collision geometry rules", "[urdf][reader]") {
            "</link></robot>";
   };
   requireFailure(
-      withCollision(
-          R"(<collision name="c"><geometry><cylinder radius="1" length="1"/></geometry></collision>)"),
+      withCollision(R"(<collision name="c"><geometry><cylinder radius="1" length="1"/></geometry>)"
+                    R"(</collision>)"),
       {"link 'base'", "<collision> 'c'", "<cylinder> is not supported"});
   requireFailure(
       withCollision(R"(<collision><geometry><sphere radius="-0.1"/></geometry></collision>)"),

@@ -8,7 +8,9 @@
 
 #if defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__
 #error \
-    "aegsbfn: compiled with -ffast-math/-ffinite-math-only. The library's NaN/Inf checks (states, rewards, TD errors, hardware commands) would be removed by the compiler. Build without -ffinite-math-only."
+"aegsbfn: compiled with -ffast-math/-ffinite-math-only. The library's NaN/Inf checks (states, \
+rewards, TD errors, hardware commands) would be removed by the compiler. Build without \
+-ffinite-math-only."
 #endif
 
 #if __cplusplus < 202002L

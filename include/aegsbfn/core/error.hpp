@@ -7,6 +7,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -61,6 +63,27 @@ class ProblemList {
   template <class T>
   void requireFinite(std::string_view name, T value) {
     if (!std::isfinite(static_cast<double>(value))) add(name, " must be finite, got ", value);
+  }
+
+  /// Adds a problem unless value is finite and >= 0.
+  template <class T>
+  void requireNonNegative(std::string_view name, T value) {
+    if (!(std::isfinite(static_cast<double>(value)) && value >= T(0)))
+      add(name, " must be finite and >= 0, got ", value);
+  }
+
+  /// Adds a problem for each element of values that is not finite.
+  template <class Range>
+  void requireAllFinite(std::string_view name, const Range& values) {
+    for (const auto& v : values) requireFinite(name, v);
+  }
+
+  /// Adds a problem unless values holds n elements; `what` names them, e.g.
+  /// "angles (hip, knee, ankle)".
+  template <class Range>
+  void requireSize(std::string_view name, const Range& values, std::size_t n,
+                   std::string_view what) {
+    if (std::size(values) != n) add(name, " must hold ", n, ' ', what, ", got ", std::size(values));
   }
 
   [[nodiscard]] bool empty() const noexcept { return problems_.empty(); }

@@ -59,14 +59,11 @@ class AeGsbfnGrowth {
   AeGsbfnGrowth(Params params, double dt) : params_(params), dt_(dt) {
     ProblemList problems("AeGsbfnGrowth::Params");
     params_.allocation.validate(problems);
-    if (!(std::isfinite(params_.tAdd) && params_.tAdd >= 0.0))
-      problems.add("tAdd must be finite and >= 0, got ", params_.tAdd);
+    problems.requireNonNegative("tAdd", params_.tAdd);
     if (!(params_.eta >= 0.0 && params_.eta < 1.0))
       problems.add("eta must be in [0, 1), got ", params_.eta);
-    if (!(std::isfinite(params_.xiMax) && params_.xiMax > 0.0))
-      problems.add("xiMax must be finite and > 0, got ", params_.xiMax);
-    if (!(std::isfinite(params_.tErase) && params_.tErase >= 0.0))
-      problems.add("tErase must be finite and >= 0, got ", params_.tErase);
+    problems.requirePositive("xiMax", params_.xiMax);
+    problems.requireNonNegative("tErase", params_.tErase);
     problems.requirePositive("dt", dt_);
     problems.throwIfAny();
     tAddSteps_ = wholeSteps(params_.tAdd);

@@ -18,8 +18,7 @@ struct AllocationCriterion {
   double aMin = 0.4;      ///< a_min: activation threshold in (0, 1) (stand-up value)
 
   void validate(ProblemList& problems) const {
-    if (!(std::isfinite(deltaMax) && deltaMax >= 0.0))
-      problems.add("deltaMax must be finite and >= 0, got ", deltaMax);
+    problems.requireNonNegative("deltaMax", deltaMax);
     if (!(aMin > 0.0 && aMin < 1.0)) problems.add("aMin must be in (0, 1), got ", aMin);
   }
 

@@ -276,8 +276,7 @@ class SafetyGuard {
     if (params_.lower.size() != n || params_.upper.size() != n)
       problems.add("expected ", n, " lower and upper limits, got ", params_.lower.size(), "/",
                    params_.upper.size());
-    if (!(params_.positionMargin >= 0.0 && std::isfinite(params_.positionMargin)))
-      problems.add("positionMargin must be finite and >= 0, got ", params_.positionMargin);
+    problems.requireNonNegative("positionMargin", params_.positionMargin);
     problems.requirePositive("maxVelocity", params_.maxVelocity);
     problems.requirePositive("maxAcceleration", params_.maxAcceleration);
     for (const auto* v : {&params_.jointMaxVelocity, &params_.jointMaxAcceleration})
@@ -294,8 +293,7 @@ class SafetyGuard {
     problems.requirePositive("reflexVelocity", params_.reflexVelocity);
     if (params_.reflexPeriods < 1)
       problems.add("reflexPeriods must be >= 1, got ", params_.reflexPeriods);
-    if (!(params_.startWindow >= 0.0 && std::isfinite(params_.startWindow)))
-      problems.add("startWindow must be finite and >= 0, got ", params_.startWindow);
+    problems.requireNonNegative("startWindow", params_.startWindow);
     problems.requirePositive("rampVelocity", params_.rampVelocity);
     if (params_.maxFailedWrites < 1)
       problems.add("maxFailedWrites must be >= 1, got ", params_.maxFailedWrites);

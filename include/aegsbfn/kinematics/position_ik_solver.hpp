@@ -56,7 +56,7 @@ enum class IkStopReason {
 }
 
 /// Parameters of the iterative position solver.
-struct PositionIkParameters {
+struct PositionIkParams {
   int maxIterations = 500;    ///< cap on steps per solve
   double tolerance = 1e-5;    ///< m, convergence threshold on |p* - p_tip|
   double maxTaskStep = 0.02;  ///< m, cap on |dP| per step
@@ -68,21 +68,19 @@ struct PositionIkParameters {
   int restarts = 8;
   double stallImprovement =
       1e-9;  ///< m, a decrease of the residual smaller than this is no progress
-  SingularityRobustParameters inverse;  ///< k0, w0 of eq. (19)
+  SingularityRobustParams inverse;  ///< k0, w0 of eq. (19)
 
   /// Throws std::invalid_argument listing every bad field.
   void validate() const {
-    ProblemList problems("PositionIkParameters");
+    ProblemList problems("PositionIkParams");
     if (maxIterations < 1) problems.add("maxIterations must be >= 1, got ", maxIterations);
     problems.requirePositive("tolerance", tolerance);
     problems.requirePositive("maxTaskStep", maxTaskStep);
     problems.requirePositive("maxJointStep", maxJointStep);
     if (stallIterations < 1) problems.add("stallIterations must be >= 1, got ", stallIterations);
     if (restarts < 0) problems.add("restarts must be >= 0, got ", restarts);
-    if (!(std::isfinite(stallImprovement) && stallImprovement >= 0.0))
-      problems.add("stallImprovement must be finite and >= 0, got ", stallImprovement);
-    if (!(std::isfinite(inverse.k0) && inverse.k0 >= 0.0))
-      problems.add("inverse.k0 must be finite and >= 0, got ", inverse.k0);
+    problems.requireNonNegative("stallImprovement", stallImprovement);
+    problems.requireNonNegative("inverse.k0", inverse.k0);
     problems.requirePositive("inverse.w0", inverse.w0);
     problems.throwIfAny();
   }
@@ -113,7 +111,7 @@ class PositionIkSolver {
   using Inverse = SingularityRobustInverse<3, Dofs, Scalar>;
 
   /// @param chain the chain to solve for (copied). @param params validated here.
-  explicit PositionIkSolver(Chain chain, const PositionIkParameters& params = {})
+  explicit PositionIkSolver(Chain chain, const PositionIkParams& params = {})
       : params_((params.validate(), params)), chain_(std::move(chain)), inverse_(params.inverse) {}
 
   /// Solves p_tip(q) = target from q0 (clamped into the limits first). If
@@ -164,7 +162,7 @@ class PositionIkSolver {
   }
 
   [[nodiscard]] const Chain& chain() const noexcept { return chain_; }
-  [[nodiscard]] const PositionIkParameters& parameters() const noexcept { return params_; }
+  [[nodiscard]] const PositionIkParams& params() const noexcept { return params_; }
 
  private:
   /// One local attempt from q0.
@@ -227,7 +225,7 @@ class PositionIkSolver {
     return res;
   }
 
-  PositionIkParameters params_;
+  PositionIkParams params_;
   Chain chain_;
   Inverse inverse_;
 };

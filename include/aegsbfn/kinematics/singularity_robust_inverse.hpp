@@ -33,14 +33,14 @@ namespace aegsbfn {
 /// Parameters of eq. (19). Defaults are the paper's stamping values.
 /// Units follow J J^T: for a position task with J in m/rad, k0 is in m^2 and
 /// w in m^3 (w of a TaskDim-row task has the units of J to the power TaskDim).
-struct SingularityRobustParameters {
+struct SingularityRobustParams {
   double k0 = 0.01;   ///< damping at w = 0 (k0 >= 0; 0 disables damping)
   double w0 = 0.003;  ///< manipulability below which damping acts (w0 > 0)
 
   /// Throws std::invalid_argument listing every bad field.
   void validate() const {
-    ProblemList problems("SingularityRobustParameters");
-    if (!(std::isfinite(k0) && k0 >= 0.0)) problems.add("k0 must be finite and >= 0, got ", k0);
+    ProblemList problems("SingularityRobustParams");
+    problems.requireNonNegative("k0", k0);
     problems.requirePositive("w0", w0);
     problems.throwIfAny();
   }
@@ -72,7 +72,7 @@ class SingularityRobustInverse {
   };
 
   /// @param params k0, w0; validated here (std::invalid_argument on bad values).
-  explicit SingularityRobustInverse(const SingularityRobustParameters& params = {})
+  explicit SingularityRobustInverse(const SingularityRobustParams& params = {})
       : params_((params.validate(), params)),
         k0_(static_cast<Scalar>(params.k0)),
         w0_(static_cast<Scalar>(params.w0)) {}
@@ -118,7 +118,7 @@ class SingularityRobustInverse {
     return k0_ * r * r;
   }
 
-  [[nodiscard]] const SingularityRobustParameters& parameters() const noexcept { return params_; }
+  [[nodiscard]] const SingularityRobustParams& params() const noexcept { return params_; }
 
  private:
   static Scalar manipulabilityOfGram(const TaskMatrix& a) {
@@ -148,7 +148,7 @@ class SingularityRobustInverse {
                            jacobian.rows(), " x ", jacobian.cols(), " and dP of ", taskStep.size());
   }
 
-  SingularityRobustParameters params_;
+  SingularityRobustParams params_;
   Scalar k0_;
   Scalar w0_;
 };

@@ -57,8 +57,7 @@ struct GullapalliParams {
       problems.add("actor lambda must be in [0, 1], got ", lambda);
     else if (lambda > 0.0 && !(gamma * lambda < 1.0))
       problems.add("the actor trace decay gamma * lambda must be < 1, got ", gamma * lambda);
-    if (!(std::isfinite(alpha) && alpha >= 0.0))
-      problems.add("alpha must be finite and >= 0, got ", alpha);
+    problems.requireNonNegative("alpha", alpha);
     if (uMax.size() != 1 && Index(uMax.size()) != actionDim)
       problems.add("uMax must have 1 or ", actionDim, " (action dimension) entries, got ",
                    uMax.size());

@@ -55,8 +55,7 @@ class LowPassNoise {
   }
 
   static void validate(const Params& p, double dt, ProblemList& problems) {
-    if (!(std::isfinite(p.sigma) && p.sigma >= 0.0))
-      problems.add("sigma must be finite and >= 0, got ", p.sigma);
+    problems.requireNonNegative("sigma", p.sigma);
     problems.requirePositive("tau", p.tau);
     problems.requirePositive("dt", dt);
   }

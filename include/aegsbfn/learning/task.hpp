@@ -34,6 +34,18 @@ struct Transition {
   bool truncated = false;  ///< the trial hit a limit: bootstrap from s(t+1)
 };
 
+/// The transition of a step that refused its action (one holding a NaN or
+/// an infinity, which must not reach a plant): the state unchanged, the
+/// task's failure `reward`, terminal.
+template <class StateT>
+[[nodiscard]] Transition<StateT> refusedActionTransition(const StateT& state, double reward) {
+  Transition<StateT> tr;
+  tr.next = state;
+  tr.reward = reward;
+  tr.terminal = true;
+  return tr;
+}
+
 template <class T>
 concept Task = requires(T& task, RandomStream& rng, const typename T::Action& action) {
   typename T::State;

@@ -56,8 +56,7 @@ struct TdLambdaParams {
 
   void validate(ProblemList& problems) const {
     problems.requireInRange("gamma", gamma, 0.0, 1.0);
-    if (!(std::isfinite(beta) && beta >= 0.0))
-      problems.add("beta must be finite and >= 0, got ", beta);
+    problems.requireNonNegative("beta", beta);
     problems.requireInRange("lambda", lambda, 0.0, 1.0);
   }
 };

@@ -48,8 +48,7 @@ class ValueScaledNoise {
   }
 
   static void validate(const Params& p, ProblemList& problems) {
-    if (!(std::isfinite(p.sigma0) && p.sigma0 >= 0.0))
-      problems.add("sigma0 must be finite and >= 0, got ", p.sigma0);
+    problems.requireNonNegative("sigma0", p.sigma0);
     problems.requireFinite("v0", p.v0);
     problems.requireFinite("v1", p.v1);
     if (std::isfinite(p.v0) && std::isfinite(p.v1) && !(p.v1 > p.v0))

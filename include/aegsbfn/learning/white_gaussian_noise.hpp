@@ -38,8 +38,7 @@ class WhiteGaussianNoise {
   }
 
   static void validate(const Params& p, ProblemList& problems) {
-    if (!(std::isfinite(p.sigma) && p.sigma >= 0.0))
-      problems.add("sigma must be finite and >= 0, got ", p.sigma);
+    problems.requireNonNegative("sigma", p.sigma);
   }
 
   void beginTrial(Index /*actionDim*/) noexcept {}

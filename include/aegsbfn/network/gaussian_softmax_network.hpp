@@ -42,6 +42,16 @@
 
 namespace aegsbfn {
 
+/// Capacity settings of a GaussianSoftmaxNetwork (the same for every
+/// dimension and scalar type).
+struct GaussianSoftmaxNetworkParams {
+  /// Hard cap on the number of units; an allocation beyond it is refused
+  /// and counted (refusedAllocations()).
+  Index maxUnits = 100000;
+  /// Unit slots reserved at construction (capacity then doubles as needed).
+  Index initialCapacity = 128;
+};
+
 /// @tparam StateDim dimension of the state s (fixed > 0, or Dynamic).
 /// @tparam OutDim number of outputs (1 for a critic, the action dimension for
 ///         an actor; fixed > 0, or Dynamic).
@@ -68,13 +78,7 @@ class GaussianSoftmaxNetwork {
   using WeightMatrix = Eigen::Matrix<Scalar, Eigen::Dynamic, OutDim>;
   using UnitVector = VectorX<Scalar>;
 
-  struct Params {
-    /// Hard cap on the number of units; an allocation beyond it is refused
-    /// and counted (refusedAllocations()).
-    Index maxUnits = 100000;
-    /// Unit slots reserved at construction (capacity then doubles as needed).
-    Index initialCapacity = 128;
-  };
+  using Params = GaussianSoftmaxNetworkParams;
 
   /// Per-evaluation buffers. Make one with makeWorkspace() before the loop.
   class Workspace {

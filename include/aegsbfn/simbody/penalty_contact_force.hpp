@@ -44,7 +44,7 @@ class PenaltyContactForce : public SimTK::Force::Custom::Implementation {
   };
 
   PenaltyContactForce(const SimTK::SimbodyMatterSubsystem& matter, std::vector<Sphere> spheres,
-                      const ContactParameters& contact, const ChairSeat& seat)
+                      const ContactParams& contact, const ChairSeat& seat)
       : matter_(matter), spheres_(std::move(spheres)), p_(contact), seat_(seat) {}
 
   [[nodiscard]] const std::vector<Sphere>& spheres() const noexcept { return spheres_; }
@@ -115,7 +115,7 @@ class PenaltyContactForce : public SimTK::Force::Custom::Implementation {
 
   const SimTK::SimbodyMatterSubsystem& matter_;
   std::vector<Sphere> spheres_;
-  ContactParameters p_;
+  ContactParams p_;
   ChairSeat seat_;
 };
 

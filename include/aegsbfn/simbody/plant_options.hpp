@@ -41,7 +41,7 @@ enum class PlantIntegrator {
 /// f_n = m k d^1.5 (1 + 1.5 c ddot) (m = how many robot spheres one model
 /// sphere stands for) and Stribeck friction f_t = mu f_n step5(|v_t| / v_tr),
 /// opposing the tangential velocity of the contact point.
-struct ContactParameters {
+struct ContactParams {
   double stiffness = 1e6;            ///< k, N / m^1.5
   double dissipation = 1.0;          ///< c, s / m
   double friction = 0.8;             ///< mu, dimensionless
@@ -52,10 +52,8 @@ struct ContactParameters {
 
   void validate(ProblemList& p) const {
     p.requirePositive("contact.stiffness", stiffness);
-    if (!(dissipation >= 0.0 && std::isfinite(dissipation)))
-      p.add("contact.dissipation must be finite and >= 0, got ", dissipation);
-    if (!(friction >= 0.0 && std::isfinite(friction)))
-      p.add("contact.friction must be finite and >= 0, got ", friction);
+    p.requireNonNegative("contact.dissipation", dissipation);
+    p.requireNonNegative("contact.friction", friction);
     p.requirePositive("contact.transitionVelocity", transitionVelocity);
     p.requirePositive("contact.seatCaptureDepth", seatCaptureDepth);
   }
@@ -118,7 +116,7 @@ struct PlantOptions {
   double accuracy = 1e-2;    ///< integrator relative accuracy, in (0, 1)
   double gravity = 9.80665;  ///< m / s^2, along -z
   double settleTime = 1.0;   ///< s of constant targets before the saved reset state
-  ContactParameters contact;
+  ContactParams contact;
   ChairSeat chair;
   ServoGains defaultGains;
   std::vector<NamedServoGains> gains;  ///< per-joint overrides by name suffix
@@ -152,13 +150,10 @@ struct PlantOptions {
     p.requirePositive("controlStep", controlStep);
     if (!(accuracy > 0.0 && accuracy < 1.0))  // Simbody aborts outside (0, 1)
       p.add("accuracy must be in (0, 1), got ", accuracy);
-    if (!(gravity >= 0.0 && std::isfinite(gravity)))
-      p.add("gravity must be finite and >= 0, got ", gravity);
-    if (!(settleTime >= 0.0 && std::isfinite(settleTime)))
-      p.add("settleTime must be finite and >= 0, got ", settleTime);
+    p.requireNonNegative("gravity", gravity);
+    p.requireNonNegative("settleTime", settleTime);
     p.requirePositive("effortScale", effortScale);
-    if (!(armature >= 0.0 && std::isfinite(armature)))
-      p.add("armature must be finite and >= 0, got ", armature);
+    p.requireNonNegative("armature", armature);
     contact.validate(p);
     chair.validate(p);
     const auto checkGains = [&](const ServoGains& g, std::string_view name) {

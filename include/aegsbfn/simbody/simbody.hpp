@@ -22,7 +22,9 @@
 
 #ifdef NDEBUG
 #error \
-    "aegsbfn/simbody: NDEBUG is defined, but Debian's Simbody 3.7 was built without it and its State layout depends on it. Link aegsbfn::simbody (which adds -UNDEBUG) or compile this file with -UNDEBUG."
+"aegsbfn/simbody: NDEBUG is defined, but Debian's Simbody 3.7 was built without it and its State \
+layout depends on it. Link aegsbfn::simbody (which adds -UNDEBUG) or compile this file with \
+-UNDEBUG."
 #endif
 
 #include "SimTKcommon/internal/common.h"

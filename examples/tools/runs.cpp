@@ -1,14 +1,17 @@
-// aegsbfn-standup-runs: repetitions of the stand-up experiment on one
-// machine. Runs aegsbfn-standup (from the same folder as this program) once
-// per (seed, method), at most --jobs at a time, each into
-// OUT/<method>/seed-NNN (the layout aegsbfn-aggregate and aegsbfn-plot read,
-// and the one examples/standup/slurm_array.sh produces on a cluster). A run
-// whose folder already holds summary.json is skipped, so a stopped sweep is
-// continued by running the same command again (unfinished folders are
-// started afresh after being moved aside to <folder>.incomplete-<pid>).
-// Arguments after `--` go to every aegsbfn-standup run.
+// aegsbfn-runs: repetitions of a learning experiment on one machine. Runs
+// the learning program --program (aegsbfn-standup, aegsbfn-stamping or any
+// other of the project's learning programs, found beside this program or
+// in the build tree's example folders; or a path) once per (seed, method),
+// at most --jobs at a time, each into OUT/<method>/seed-NNN (the layout
+// aegsbfn-aggregate and aegsbfn-plot read, and the one
+// examples/tools/slurm_array.sh produces on a cluster). A run whose folder
+// already holds summary.json is skipped, so a stopped sweep is continued by
+// running the same command again (unfinished folders are started afresh
+// after being moved aside to <folder>.incomplete-<pid>). Arguments after
+// `--` go to every run.
 //
-//   aegsbfn-standup-runs --seeds 0-19 --methods ae,a --jobs 2 --out runs/standup -- --trials 3000
+//   aegsbfn-runs --program aegsbfn-standup --seeds 0-19 --methods ae,a --jobs 2 --out runs/standup
+//   aegsbfn-runs --program aegsbfn-stamping --seeds 0-19 --methods ae,a --out runs/stamping
 //
 // Exit status: 0 when every run succeeded, 1 when any failed, 2 on bad flags.
 #include <sys/wait.h>
@@ -56,6 +59,26 @@ std::vector<unsigned> parseSeeds(const std::string& text) {
   return out;
 }
 
+/// The learning program `name`: a path (it holds a '/') as given, else the
+/// file of that name beside this program (an install's bin/) or in the build
+/// tree's example folders next to this one's.
+fs::path findProgram(const std::string& name) {
+  std::error_code ec;
+  if (name.find('/') != std::string::npos) {
+    if (!fs::is_regular_file(name, ec))
+      throw std::invalid_argument("--program: " + name + " is not a file");
+    return name;
+  }
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  const fs::path here = ec ? fs::path(".") : self.parent_path();
+  for (const char* sub : {".", "../standup", "../stamping", "../classic"}) {
+    const fs::path p = here / sub / name;
+    if (fs::is_regular_file(p, ec)) return p.lexically_normal();
+  }
+  throw std::invalid_argument("--program: no " + name + " beside " + here.string() +
+                              " nor in its ../standup, ../stamping or ../classic; give its path");
+}
+
 std::string seedFolder(unsigned seed) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "seed-%03u", seed);
@@ -65,17 +88,23 @@ std::string seedFolder(unsigned seed) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("Runs aegsbfn-standup once per (seed, method) in parallel, one folder each.",
-               "aegsbfn-standup-runs");
-  std::string seedsText = "0-19", methodsText = "ae,a", out = "runs/standup";
+  CLI::App app(
+      "Runs a learning program once per (seed, method) in parallel, one folder each "
+      "(OUT/<method>/seed-NNN).",
+      "aegsbfn-runs");
+  std::string program, seedsText = "0-19", methodsText = "ae,a", out = "runs";
   int jobs = 2;
   std::vector<std::string> extra;
+  app.add_option("--program", program,
+                 "the learning program: aegsbfn-standup, aegsbfn-stamping, aegsbfn-pendulum, "
+                 "aegsbfn-mountaincar, aegsbfn-swingup, aegsbfn-maze, or a path")
+      ->required();
   app.add_option("--seeds", seedsText, "seeds, e.g. 0-19 or 1,4,7-9")->capture_default_str();
   app.add_option("--methods", methodsText, "comma-separated --growth values (ae, a, none)")
       ->capture_default_str();
   aegsbfn::examples::addWholeNumberOption(app, "--jobs", jobs, "runs at the same time", 1, 1024);
   app.add_option("--out", out, "root folder: OUT/<method>/seed-NNN")->capture_default_str();
-  app.add_option("extra", extra, "arguments after -- are passed to every aegsbfn-standup run");
+  app.add_option("extra", extra, "arguments after -- are passed to every run");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -83,7 +112,9 @@ int main(int argc, char** argv) {
   }
   std::vector<unsigned> seeds;
   std::vector<std::string> methods;
+  fs::path exe;
   try {
+    exe = findProgram(program);
     seeds = parseSeeds(seedsText);
     std::stringstream ss(methodsText);
     for (std::string m; std::getline(ss, m, ',');) {
@@ -92,10 +123,9 @@ int main(int argc, char** argv) {
       methods.push_back(m);
     }
   } catch (const std::invalid_argument& e) {
-    std::cerr << "aegsbfn-standup-runs: " << e.what() << "\n";
+    std::cerr << "aegsbfn-runs: " << e.what() << "\n";
     return 2;
   }
-  const fs::path exe = fs::path(argv[0]).parent_path() / "aegsbfn-standup";
 
   struct Run {
     std::string method;
