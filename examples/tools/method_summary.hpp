@@ -343,7 +343,7 @@ namespace detail {
       << (std::isinf(s.firstSuccessMedianAll) ? std::string("none")
                                               : fixed(s.firstSuccessMedianAll, 1))
       << "; successful trials per run " << fixedMeanSd(s.successes, 2)
-      << "; final greedy controller stands on " << s.finalGreedyStands << " of "
+      << "; final greedy controller succeeds on " << s.finalGreedyStands << " of "
       << s.finalGreedyRuns << " runs that evaluated it";
     if (s.perturbedSuccessRate.n > 0)
       o << "; perturbed starts stood " << fixedMeanSd(s.perturbedSuccessRate, 3) << " ("

@@ -345,6 +345,6 @@ TEST_CASE("Aggregate: final greedy controllers that stand and the perturbed-star
   CHECK(m.find("perturbed_success_rate")->find("mean")->number() == Approx(0.683333333));
   CHECK(m.find("perturbed_at_least_90")->number() == 2);
   CHECK_THAT(summaryTable(summary),
-             Contains("final greedy controller stands on 2 of 3 runs that evaluated it") &&
+             Contains("final greedy controller succeeds on 2 of 3 runs that evaluated it") &&
                  Contains("perturbed starts stood 0.683 +- 0.419 (3 runs, 2 at >= 0.9)"));
 }
