@@ -157,6 +157,22 @@ std::optional<SvgPlot> bandFigure(const std::vector<const RunFolder*>& runs, Svg
       runs, o, fo, [&](const RunFolder& r) { return movingMean(r.ret, fo.window); }, why);
 }
 
+/// Trial length (monitor.csv's l, control steps; moving mean over the
+/// window) vs trial: the stamping's time to fall in steps of agent.dt
+/// (Fig. 14; 1790 steps are the full 17.9 s), the stand-up's steps before a
+/// fall or the end.
+[[nodiscard]] inline std::optional<SvgPlot> lengthFigure(const std::vector<const RunFolder*>& runs,
+                                                         const FigureOptions& fo,
+                                                         std::string& why) {
+  SvgPlot::Options o;
+  o.title = concat("Trial length vs trial (", runs.front()->task, ")");
+  o.xLabel = "trial";
+  o.yLabel = concat("trial length, moving mean over ", fo.window, " trials (control steps)");
+  o.yMin = 0.0;
+  return detail::bandFigure(
+      runs, o, fo, [&](const RunFolder& r) { return movingMean(r.length, fo.window); }, why);
+}
+
 /// Chest height over time, one thin line per trajectory of a successful
 /// trial (file name "...trial-NNNNN..." whose monitor row has success = 1),
 /// coloured per method (Figs. 10-11). With fo.allTrajectories every

@@ -63,6 +63,12 @@ struct MethodSummary {
   MeanSd actorUnitsAt;               ///< over the runs that reached unitsAtTrial
   MeanSd criticUnitsAt;
   MeanSd successRateLast100;
+  /// Runs whose success rate over the last window is at least 0.5 (the
+  /// stamping's "completes the full trial in half of its last 100 trials").
+  std::size_t lastWindowAtLeastHalf = 0;
+  /// Mean trial length (monitor.csv l, control steps) over the last window
+  /// of each run: the stamping's time to fall in steps of agent.dt.
+  MeanSd lengthLast100;
   MeanSd evalMeanReturn;  ///< over runs whose summary.json has it
   /// Runs whose final greedy evaluation (summary.json eval_episodes > 0)
   /// succeeded in every episode, i.e. whose obtained controller stands up and
@@ -117,7 +123,7 @@ namespace detail {
     s.label = methodLabel(s.method);
     s.unitsAtTrial = unitsAtTrial;
     std::vector<double> first, firstAll, trials, wins, actor, critic, actorAt, criticAt, rate, eval,
-        perturbed;
+        perturbed, length;
     for (const RunFolder* r : groups[g]) {
       ++s.runs;
       if (r->seed) s.seeds.push_back(*r->seed);
@@ -151,9 +157,14 @@ namespace detail {
             criticAt.push_back(r->criticUnits[i]);
           }
       const std::size_t n = r->success.size(), w = std::min(lastWindow, n);
-      double hits = 0;
-      for (std::size_t i = n - w; i < n; ++i) hits += r->success[i];
+      double hits = 0, steps = 0;
+      for (std::size_t i = n - w; i < n; ++i) {
+        hits += r->success[i];
+        steps += r->length[i];
+      }
       rate.push_back(hits / static_cast<double>(w));
+      s.lastWindowAtLeastHalf += rate.back() >= 0.5;
+      length.push_back(steps / static_cast<double>(w));
     }
     if (!first.empty()) {
       s.firstSuccessMedian = median(first);
@@ -168,6 +179,7 @@ namespace detail {
     s.actorUnitsAt = meanSd(actorAt);
     s.criticUnitsAt = meanSd(criticAt);
     s.successRateLast100 = meanSd(rate);
+    s.lengthLast100 = meanSd(length);
     s.evalMeanReturn = meanSd(eval);
     s.perturbedSuccessRate = meanSd(perturbed);
   }
@@ -286,6 +298,9 @@ namespace detail {
     o << "      \"actor_units_last\": " << jsonMeanSd(s.actorUnits) << ",\n";
     o << "      \"critic_units_last\": " << jsonMeanSd(s.criticUnits) << ",\n";
     o << "      \"success_rate_last_100\": " << jsonMeanSd(s.successRateLast100) << ",\n";
+    o << "      \"runs_success_rate_last_100_at_least_half\": " << s.lastWindowAtLeastHalf
+      << ",\n";
+    o << "      \"length_last_100\": " << jsonMeanSd(s.lengthLast100) << ",\n";
     o << "      \"eval_mean_return\": " << jsonMeanSd(s.evalMeanReturn) << ",\n";
     o << "      \"final_greedy\": {\"stands\": " << s.finalGreedyStands
       << ", \"runs\": " << s.finalGreedyRuns << "},\n";
@@ -342,7 +357,10 @@ namespace detail {
       << "every trial) "
       << (std::isinf(s.firstSuccessMedianAll) ? std::string("none")
                                               : fixed(s.firstSuccessMedianAll, 1))
-      << "; successful trials per run " << fixedMeanSd(s.successes, 2)
+      << "; successful trials per run " << fixedMeanSd(s.successes, 2) << "; "
+      << s.lastWindowAtLeastHalf << " runs succeed in at least half of their last 100 trials"
+      << "; trial length over the last 100 trials " << fixedMeanSd(s.lengthLast100, 1)
+      << " steps"
       << "; final greedy controller succeeds on " << s.finalGreedyStands << " of "
       << s.finalGreedyRuns << " runs that evaluated it";
     if (s.perturbedSuccessRate.n > 0)

@@ -129,6 +129,7 @@ int main(int argc, char** argv) try {
       emit(unitsFigure(sel, "critic", fo, why), dir / "critic-units.svg", why, written);
       emit(successRateFigure(sel, fo, why), dir / "success-rate.svg", why, written);
       emit(returnFigure(sel, fo, why), dir / "return.svg", why, written);
+      emit(lengthFigure(sel, fo, why), dir / "length.svg", why, written);
       emit(chestHeightFigure(sel, fo, why), dir / "chest-height.svg", why, written);
     }
   }

@@ -163,10 +163,24 @@ struct ConfigValues {
   ConfigValues& operator=(const ConfigValues&) = delete;
 };
 
-inline std::filesystem::path configScratchFile() {
-  return std::filesystem::temp_directory_path() /
-         concat("aegsbfn-fuzz-config-", ::getpid(), ".yaml");
-}
+/// The per-process scratch file the config harness writes each input into;
+/// removed when the process exits normally.
+class ConfigScratchFile {
+ public:
+  ConfigScratchFile()
+      : path_(std::filesystem::temp_directory_path() /
+              concat("aegsbfn-fuzz-config-", ::getpid(), ".yaml")) {}
+  ~ConfigScratchFile() {
+    std::error_code ec;
+    std::filesystem::remove(path_, ec);
+  }
+  ConfigScratchFile(const ConfigScratchFile&) = delete;
+  ConfigScratchFile& operator=(const ConfigScratchFile&) = delete;
+  [[nodiscard]] const std::filesystem::path& path() const noexcept { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
 
 inline void writeFile(const std::filesystem::path& p, std::string_view text) {
   std::ofstream out(p, std::ios::binary | std::ios::trunc);
@@ -203,7 +217,8 @@ inline void urdfInput(std::span<const std::uint8_t> bytes) {
 
 /// One YAML config input (any bytes).
 inline void configInput(std::span<const std::uint8_t> bytes) {
-  static const std::filesystem::path file = detail::configScratchFile();
+  static const detail::ConfigScratchFile scratch;
+  const std::filesystem::path& file = scratch.path();
   const std::string name = file.string();
   detail::writeFile(file,
                     std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));

@@ -222,7 +222,8 @@ TEST_CASE("Figure builders draw one series per method with the expected points",
     CHECK(svg->all("path").size() == 2);  // two sd bands
     CHECK_THAT(legendText(*svg), Contains("AE-GSBFN|") && Contains("A-GSBFN|"));
   }
-  for (const auto& plot : {successRateFigure(sel, fo, why), returnFigure(sel, fo, why)}) {
+  for (const auto& plot :
+       {successRateFigure(sel, fo, why), returnFigure(sel, fo, why), lengthFigure(sel, fo, why)}) {
     REQUIRE(plot);
     const auto svg = checkedSvg(plot->render());
     CHECK(seriesOf(*svg, "AE-GSBFN").size() == 1);

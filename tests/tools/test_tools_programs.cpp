@@ -90,9 +90,9 @@ TEST_CASE("aegsbfn-plot on the fixture writes valid SVG figures with the expecte
                  dir.path());
   INFO(r.output);
   REQUIRE(r.exitCode == 0);
-  CHECK_THAT(r.output, Contains("6 figure(s) written"));
+  CHECK_THAT(r.output, Contains("7 figure(s) written"));
   for (const char* name : {"actor-units.svg", "critic-units.svg", "success-rate.svg", "return.svg",
-                           "chest-height.svg"}) {
+                           "length.svg", "chest-height.svg"}) {
     INFO(name);
     const std::string text = readFile(figs / name);
     REQUIRE_NOTHROW(XmlChecker::parse(text));

@@ -337,6 +337,8 @@ TEST_CASE("Aggregate: final greedy controllers that stand and the perturbed-star
   CHECK(s.perturbedSuccessRate.sd == Approx(0.41932485418030));
   CHECK(s.perturbedAtLeast90 == 2);
   CHECK(s.successRateLast100.mean == Approx(2.0 / 3.0));  // the learning trials: 2 of 3
+  CHECK(s.lastWindowAtLeastHalf == 4);                     // 2 of 3 in every run
+  CHECK(s.lengthLast100.mean == Approx(10.0));
 
   const JsonValue j = JsonValue::parse(summaryJson(summary), "aggregate.json");
   const JsonValue& m = j.find("methods")->array()[0];
@@ -344,7 +346,11 @@ TEST_CASE("Aggregate: final greedy controllers that stand and the perturbed-star
   CHECK(m.find("final_greedy")->find("runs")->number() == 3);
   CHECK(m.find("perturbed_success_rate")->find("mean")->number() == Approx(0.683333333));
   CHECK(m.find("perturbed_at_least_90")->number() == 2);
+  CHECK(m.find("runs_success_rate_last_100_at_least_half")->number() == 4);
+  CHECK(m.find("length_last_100")->find("mean")->number() == Approx(10.0));
   CHECK_THAT(summaryTable(summary),
              Contains("final greedy controller succeeds on 2 of 3 runs that evaluated it") &&
+                 Contains("4 runs succeed in at least half of their last 100 trials") &&
+                 Contains("trial length over the last 100 trials 10.0 +- 0.0 steps") &&
                  Contains("perturbed starts stood 0.683 +- 0.419 (3 runs, 2 at >= 0.9)"));
 }
