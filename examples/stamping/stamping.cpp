@@ -285,28 +285,16 @@ struct StampingSetup {
   /// the trials before a --resume (from the checkpoint's run counters).
   [[nodiscard]] aegsbfn::examples::IkCounts runIkCounts(const StampingTask& t) const {
     aegsbfn::examples::IkCounts c = t.ikCounts();
-    c.solves += ikBefore.solves;
-    c.notConverged += ikBefore.notConverged;
-    c.singular += ikBefore.singular;
-    c.jointLimit += ikBefore.jointLimit;
-    c.damped += ikBefore.damped;
-    return c;
+    return c += ikBefore;
   }
   void addRunCounters(std::vector<std::pair<std::string, std::uint64_t>>& c,
                       const StampingTask& t) const {
     const aegsbfn::examples::IkCounts ik = runIkCounts(t);
-    c.emplace_back("ik_solves", ik.solves);
-    c.emplace_back("ik_not_converged", ik.notConverged);
-    c.emplace_back("ik_singular", ik.singular);
-    c.emplace_back("ik_joint_limit", ik.jointLimit);
-    c.emplace_back("ik_damped", ik.damped);
+    for (const auto& [key, member] : aegsbfn::examples::kIkCountKeys)
+      c.emplace_back(key, ik.*member);
   }
   void restoreRunCounters(const std::map<std::string, std::uint64_t>& c) {
-    ikBefore.solves = c.at("ik_solves");
-    ikBefore.notConverged = c.at("ik_not_converged");
-    ikBefore.singular = c.at("ik_singular");
-    ikBefore.jointLimit = c.at("ik_joint_limit");
-    ikBefore.damped = c.at("ik_damped");
+    for (const auto& [key, member] : aegsbfn::examples::kIkCountKeys) ikBefore.*member = c.at(key);
   }
   aegsbfn::examples::IkCounts ikBefore;  ///< of the trials before a --resume
 
@@ -319,14 +307,10 @@ struct StampingSetup {
       last = sum / double(n);
     }
     const aegsbfn::examples::IkCounts ik = runIkCounts(t);
-    j.add("trial_seconds", double(t.maxSteps()) * task.dt)
-        .add("mean_time_to_fall_last_100", last)
-        .add("ik_solves", static_cast<unsigned long long>(ik.solves))
-        .add("ik_not_converged", static_cast<unsigned long long>(ik.notConverged))
-        .add("ik_singular", static_cast<unsigned long long>(ik.singular))
-        .add("ik_joint_limit", static_cast<unsigned long long>(ik.jointLimit))
-        .add("ik_damped", static_cast<unsigned long long>(ik.damped))
-        .add("noise", "low-pass Gaussian");
+    j.add("trial_seconds", double(t.maxSteps()) * task.dt).add("mean_time_to_fall_last_100", last);
+    for (const auto& [key, member] : aegsbfn::examples::kIkCountKeys)
+      j.add(key, static_cast<unsigned long long>(ik.*member));
+    j.add("noise", "low-pass Gaussian");
   }
 };
 

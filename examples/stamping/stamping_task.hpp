@@ -51,6 +51,7 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -140,6 +141,15 @@ struct IkCounts {
     return *this;
   }
 };
+
+/// Each IK counter with its key in summary.json and in a checkpoint's run counters.
+inline constexpr std::array<std::pair<const char*, std::uint64_t IkCounts::*>, 5> kIkCountKeys{{
+    {"ik_solves", &IkCounts::solves},
+    {"ik_not_converged", &IkCounts::notConverged},
+    {"ik_singular", &IkCounts::singular},
+    {"ik_joint_limit", &IkCounts::jointLimit},
+    {"ik_damped", &IkCounts::damped},
+}};
 
 /// What the current (or just finished) trial did.
 struct StampingTrialStats {
