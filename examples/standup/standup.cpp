@@ -182,12 +182,11 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
     if (!settling) return;
     if (settleGreedyEvery == 0) {  // on the learning trials' outcomes
       settling->record(s.success.value_or(false));
-    } else if (trial % std::uint64_t(settleGreedyEvery) == 0) {  // on a greedy episode's
-      const bool stood = aegsbfn::evaluateGreedy(a, t, 1, run.seed).successes == 1;
-      settling->record(stood);
-      if (settleCsv) *settleCsv << trial << ',' << (stood ? 1 : 0) << std::endl;
+      a.noise().setTrialScale(settling->scale());
+    } else if (const std::optional<bool> stood = aegsbfn::settleOnGreedyEpisode(
+                   *settling, a, t, trial, settleGreedyEvery, run.seed)) {
+      if (settleCsv) *settleCsv << trial << ',' << (*stood ? 1 : 0) << std::endl;
     }
-    a.noise().setTrialScale(settling->scale());
   }
 
   /// --inspect: see addFlags. The standing state s* is the last state of

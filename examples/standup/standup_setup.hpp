@@ -16,7 +16,11 @@
 // kept from passing the upright stance (hip <= 0, ankle <= -0.04 rad), and
 // low-pass Gaussian noise (Morimoto & Doya; sigma 0.3 pre-squash, tau
 // 0.1 s) scaled down where the critic's value is high
-// (value_scaled_low_pass_noise.hpp).
+// (value_scaled_low_pass_noise.hpp) and settled as the greedy controller
+// stands (success_settling.hpp: a greedy episode after every 25th trial,
+// the noise down to a tenth when the last 4 stood).
+// presets/no-settling.yaml is the same without the settling: the paper's
+// learner exactly, as it keeps (or loses) its success by itself.
 // presets/paper-model.yaml runs the plain model (the plant's servo gains,
 // feet drawn back, sigma 1.0 unscaled noise).
 // Task parameters and their readings: docs/standup.md.
@@ -56,12 +60,14 @@ struct StandUpSetup {
   StandUpTask::Params task = standUpExperimentParams();
   Noise::Params noise{
       .lowPass = {.sigma = 0.3, .tau = 0.1}, .v0 = -6.0, .v1 = -1.0, .minScale = 0.1};
-  /// Exploration that settles with the recent success rate (success_settling.hpp;
-  /// not the paper's); floor 1: off.
-  SuccessSettling::Params settle{.window = 100, .floor = 1.0};
+  /// Exploration that settles as the greedy controller succeeds
+  /// (success_settling.hpp; ours, not the paper's): after every 25th trial
+  /// a greedy episode, and the noise scaled by 1 - 0.9 S / 4, S the stands
+  /// among the last 4 greedy episodes. floor 1 is off: the paper's method.
+  SuccessSettling::Params settle{.window = 4, .floor = 0.1};
   /// 0: the settling counts the learning trials' successes; N: it counts a
   /// greedy episode's after every N trials (logged in settle-greedy.csv).
-  std::int64_t settleGreedyEvery = 0;
+  std::int64_t settleGreedyEvery = 25;
   /// Perturbed evaluation starts (--eval-perturbed; task.perturb_* keys).
   StandUpPerturbationParams perturbation;
   std::int64_t trajectoryEvery = 500;

@@ -1048,6 +1048,55 @@ TEST_CASE(
 }
 
 TEST_CASE(
+    "aegsbfn-standup: the greedy-gated success settling is on by default, logs each greedy "
+    "episode in settle-greedy.csv, acts once they stand, and a resumed run repeats it",
+    "[standup][program]") {
+  const fs::path on = freshDir("settle-on"), off = freshDir("settle-off"),
+                 resumed = freshDir("settle-resumed"), cfg = freshDir("settle-cfg"),
+                 defaults = freshDir("settle-defaults");
+  // Started standing still with a short trial, a fresh actor's greedy episode
+  // stands, so the settling has something to act on from the first trial.
+  fs::create_directories(cfg);
+  const std::string standing =
+      "task:\n  start_angles: [0.0, 0.0, -0.04]\n  start_hip_x: 0.05\n"
+      "  start_target_offset: [0, 0, 0]\n  trial_seconds: 0.4\n  balance_seconds: 0.2\n"
+      "noise:\n  settle_window: 2\n  settle_greedy_every: 1\n";
+  std::ofstream(cfg / "on.yaml") << standing;
+  std::ofstream(cfg / "off.yaml") << standing << "  settle_floor: 1\n";
+  const std::string args = "--trials 4 --seed 2 --eval 0 --checkpoint-every 2";
+  REQUIRE(run(args + " --config " + (cfg / "on.yaml").string() + " --out " + on.string()) == 0);
+  REQUIRE(run(args + " --config " + (cfg / "off.yaml").string() + " --out " + off.string()) == 0);
+  CHECK(lines(on / "settle-greedy.csv") ==
+        std::vector<std::string>{"1,1", "2,1", "3,1", "4,1"});  // trial, greedy episode stood
+  CHECK_FALSE(fs::exists(off / "settle-greedy.csv"));
+  const std::vector<std::string> a = rowsWithoutTime(on / "monitor.csv"),
+                                 b = rowsWithoutTime(off / "monitor.csv");
+  REQUIRE(a.size() == 4);
+  REQUIRE(b.size() == 4);
+  CHECK(a[0] == b[0]);  // the first trial runs before any greedy episode
+  CHECK(a != b);        // then the noise is settled: other draws, other rows
+
+  // resumed at trial 2: settle-greedy.csv cut back and read, the same rows after
+  REQUIRE(run("--trials 2 --seed 2 --eval 0 --checkpoint-every 2 --config " +
+              (cfg / "on.yaml").string() + " --out " + resumed.string()) == 0);
+  std::ofstream(resumed / "settle-greedy.csv", std::ios::app) << "3,0\n";  // a killed run's line
+  REQUIRE(run("--trials 4 --extend-trials --eval 0 --config " +
+              (resumed / "config.yaml").string() + " --resume " +
+              (resumed / "checkpoints/checkpoint-0000000002.aegc").string() + " --out " +
+              resumed.string()) == 0);
+  CHECK(rowsWithoutTime(resumed / "monitor.csv") == a);
+  CHECK(lines(resumed / "settle-greedy.csv") == lines(on / "settle-greedy.csv"));
+
+  // the program's defaults: a greedy episode after every 25th trial, window 4, floor 0.1
+  REQUIRE(run("--trials 1 --eval 0 --out " + defaults.string()) == 0);
+  const YAML::Node c = YAML::LoadFile((defaults / "config.yaml").string());
+  CHECK(c["noise"]["settle_floor"].as<double>() == 0.1);
+  CHECK(c["noise"]["settle_window"].as<int>() == 4);
+  CHECK(c["noise"]["settle_greedy_every"].as<int>() == 25);
+  for (const fs::path& d : {on, off, resumed, cfg, defaults}) fs::remove_all(d);
+}
+
+TEST_CASE(
     "aegsbfn-standup: task.model_file and task.chair_file choose the model files, which are "
     "checked before the run, resolved in config.yaml and hashed into the run identity",
     "[standup][program]") {

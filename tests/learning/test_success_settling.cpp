@@ -2,9 +2,11 @@
 // and ValueScaledLowPassNoise's trial scale: the factor against its formula
 // over a hand-worked sequence, the ring's window, off = bit for bit the
 // unscaled noise, the scaled draws exactly m times the unscaled ones, the
-// train() callback on a task that always succeeds, and bad parameters.
+// train() callback on a task that always succeeds, the greedy gating, and
+// bad parameters.
 #include <catch2/catch.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -137,4 +139,42 @@ TEST_CASE("settlingCallback: train() trials settle the agent's noise to the floo
   train(agent, task, o, settlingCallback(settling, agent));
   CHECK(agent.noise().trialScale() == Approx(0.25).epsilon(1e-15));
   CHECK(settling.trials() == 25);
+}
+
+TEST_CASE(
+    "greedy gating: a greedy episode after every N-th trial is what the settling records, "
+    "and it leaves the agent's counters as they are",
+    "[learning][settling]") {
+  using Agent = ActorCritic<2, 1, AGsbfnGrowth, AGsbfnGrowth, ValueScaledLowPassNoise>;
+  ActorCriticParams p;
+  p.actor.uMax = {1.0};
+  auto shape = ShapeMatrix<2>::uniform(2, 1.0);
+  Agent agent(p, Agent::ActorNetwork(shape), Agent::CriticNetwork(shape), {}, {},
+              {.lowPass = {.sigma = 0.3}}, RandomStream(1));
+  SuccessSettling settling({.window = 10, .floor = 0.25});
+  AlwaysSucceeds task;
+
+  // one step at a time: nothing before trial 3, then one success per 3 trials
+  CHECK_FALSE(settleOnGreedyEpisode(settling, agent, task, 0, 3, 5).has_value());
+  CHECK_FALSE(settleOnGreedyEpisode(settling, agent, task, 2, 3, 5).has_value());
+  const auto before = agent.counters();
+  const std::optional<bool> third = settleOnGreedyEpisode(settling, agent, task, 3, 3, 5);
+  REQUIRE(third.has_value());
+  CHECK(*third);
+  CHECK(agent.counters().steps == before.steps);  // the greedy episode does not learn
+  CHECK(agent.counters().trials == before.trials);
+  CHECK(settling.trials() == 1);
+  CHECK(agent.noise().trialScale() == Approx(1.0 - 0.75 / 10.0).epsilon(1e-15));
+
+  // as train()'s callback: 9 trials, greedy episodes after trials 3, 6 and 9
+  TrainOptions o;
+  o.trials = 9;
+  train(agent, task, o, greedySettlingCallback(settling, agent, task, 3, 5));
+  CHECK(settling.trials() == 4);
+  CHECK(agent.noise().trialScale() == Approx(1.0 - 0.75 * 4.0 / 10.0).epsilon(1e-15));
+
+  CHECK_THROWS_WITH(settleOnGreedyEpisode(settling, agent, task, 3, 0, 5),
+                    Catch::Contains("every must be >= 1 trial, got 0"));
+  CHECK_THROWS_WITH((void)greedySettlingCallback(settling, agent, task, -2, 5),
+                    Catch::Contains("every must be >= 1 trial, got -2"));
 }

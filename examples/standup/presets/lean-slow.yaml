@@ -34,3 +34,4 @@ noise:
   v0: -6
   v1: -1
   min_scale: 0.1
+  settle_floor: 1   # no success settling: the rows above were measured without it

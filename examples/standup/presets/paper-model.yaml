@@ -22,3 +22,4 @@ noise:
   v0: 0
   v1: 0
   min_scale: 0
+  settle_floor: 1   # no success settling: the rows above were measured without it

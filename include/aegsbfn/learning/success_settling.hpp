@@ -22,15 +22,29 @@
 // after a resume, record the finished trials' flags again in order
 // (monitor.csv holds them).
 //
+// Greedy gating (settleOnGreedyEpisode, greedySettlingCallback): the
+// outcomes recorded are not the learning trials' but those of one greedy
+// episode (evaluate.hpp) run after every N-th trial. The exploring trials'
+// successes understate a controller whose own noise topples it, and a few
+// lucky exploring successes overstate one that has not been found: the
+// greedy episode asks the question the settling is about, whether the
+// actor itself succeeds. The greedy episode does not change the agent
+// (evaluateGreedy), so only the scale it sets changes the learning run.
+//
 // Thread safety: one schedule per agent; not shared.
 #pragma once
 
 #include <cmath>
 #include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "aegsbfn/core/error.hpp"
 #include "aegsbfn/core/types.hpp"
+#include "aegsbfn/learning/evaluate.hpp"
+#include "aegsbfn/learning/task.hpp"
 #include "aegsbfn/learning/train.hpp"
 
 namespace aegsbfn {
@@ -91,6 +105,39 @@ template <class Agent>
   return [&settling, &agent](const TrialStats& stats) {
     settling.record(stats.success.value_or(false));
     agent.noise().setTrialScale(settling.scale());
+  };
+}
+
+/// Greedy gating, one step: when `trial` (1-based, the trials finished) is
+/// a multiple of `every`, runs one greedy episode of agent on task
+/// (evaluateGreedy(agent, task, 1, seed)), records whether it succeeded and
+/// sets the agent's noise trial scale. Returns the episode's success when
+/// one was run. Throws std::invalid_argument when every < 1.
+template <class Agent, Task T>
+std::optional<bool> settleOnGreedyEpisode(SuccessSettling& settling, Agent& agent, T& task,
+                                          std::uint64_t trial, std::int64_t every,
+                                          std::uint64_t seed) {
+  if (every < 1)
+    throw std::invalid_argument("settleOnGreedyEpisode: every must be >= 1 trial, got " +
+                                std::to_string(every));
+  if (trial == 0 || trial % std::uint64_t(every) != 0) return std::nullopt;
+  const bool success = evaluateGreedy(agent, task, 1, seed).successes == 1;
+  settling.record(success);
+  agent.noise().setTrialScale(settling.scale());
+  return success;
+}
+
+/// The train() trial callback of greedy gating: settleOnGreedyEpisode after
+/// every trial (trial = stats.trial + 1), on the task being trained.
+/// @param settling, agent, task must outlive the callback.
+template <class Agent, Task T>
+[[nodiscard]] auto greedySettlingCallback(SuccessSettling& settling, Agent& agent, T& task,
+                                          std::int64_t every, std::uint64_t seed) {
+  if (every < 1)
+    throw std::invalid_argument("greedySettlingCallback: every must be >= 1 trial, got " +
+                                std::to_string(every));
+  return [&settling, &agent, &task, every, seed](const TrialStats& stats) {
+    (void)settleOnGreedyEpisode(settling, agent, task, stats.trial + 1, every, seed);
   };
 }
 
