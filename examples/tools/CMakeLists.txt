@@ -10,6 +10,14 @@ target_link_libraries(aegsbfn-aggregate PRIVATE aegsbfn::aegsbfn aegsbfn_warning
 add_executable(aegsbfn-plot plot_main.cpp)
 target_link_libraries(aegsbfn-plot PRIVATE aegsbfn::aegsbfn aegsbfn_warnings CLI11::CLI11
                       nlohmann_json::nlohmann_json)
+# The front view of a 3-D trajectory reads the robot's URDF with the library's
+# reader, which parses XML with Simbody's SimTK::Xml.
+target_compile_definitions(aegsbfn-plot PRIVATE
+  AEGSBFN_PLOT_MODEL_FILE="${AEGSBFN_MODEL_DIR}/hoap1/hoap1.urdf")
+if(TARGET aegsbfn::simbody)
+  target_link_libraries(aegsbfn-plot PRIVATE aegsbfn::simbody)
+  target_compile_definitions(aegsbfn-plot PRIVATE AEGSBFN_PLOT_HAVE_URDF)
+endif()
 # The repetition runner of every learning program (the programs' folders
 # add themselves as its dependencies).
 add_executable(aegsbfn-runs runs.cpp)

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "aegsbfn/core/error.hpp"
+#include "period.hpp"
 #include "run_folder.hpp"
 #include "seed_band.hpp"
 #include "stick_figure.hpp"
@@ -38,6 +39,8 @@ struct FigureOptions {
   double lDown = 0.20;           ///< m, chest height fallen (reference line)
   bool allTrajectories = false;  ///< chest height: also trajectories without a successful trial
   StickFigure::Geometry geometry;
+  double gaitCycle = 2.562;  ///< s, the stamping template's gait cycle (models/hoap1/README.md)
+  PeriodOptions period;      ///< dominant period of the stamping's p(t)
 };
 
 /// Runs grouped by method, in input order.
@@ -69,6 +72,28 @@ namespace detail {
   for (std::size_t i = 0; i < n; i += k) idx.push_back(i);
   if (idx.back() != n - 1) idx.push_back(n - 1);
   return idx;
+}
+
+/// The rows nearest to the times that lie in the recording (within half a
+/// sample of its ends); the other times are appended to `skipped`.
+[[nodiscard]] inline std::vector<std::size_t> snapshotRows(const Trajectory& traj,
+                                                           const std::vector<double>& times,
+                                                           std::vector<double>& skipped) {
+  const double t0 = traj.time().front(), t1 = traj.time().back();
+  const double tolerance = traj.rows() > 1 ? (t1 - t0) / static_cast<double>(traj.rows() - 1) : 0;
+  std::vector<std::size_t> rows;
+  for (const double t : times) {
+    if (t >= t0 - 0.5 * tolerance && t <= t1 + 0.5 * tolerance)
+      rows.push_back(traj.rowAt(t));
+    else
+      skipped.push_back(t);
+  }
+  return rows;
+}
+
+[[nodiscard]] inline std::string noSnapshotReason(const Trajectory& traj) {
+  return concat("no snapshot time lies in the recording (", traj.time().front(), " .. ",
+                traj.time().back(), " s)");
 }
 
 /// One mean +- sd series per method of f(run) -> per-trial values.
@@ -240,8 +265,7 @@ std::optional<SvgPlot> bandFigure(const std::vector<const RunFolder*>& runs, Svg
     why = concat(traj.path(), " has no rows");
     return std::nullopt;
   }
-  const double t0 = traj.time().front(), t1 = traj.time().back();
-  const double tolerance = traj.rows() > 1 ? (t1 - t0) / static_cast<double>(traj.rows() - 1) : 0;
+  const auto rows = detail::snapshotRows(traj, times, skipped);
   SvgPlot::Options o;
   o.title = concat("Stick figures of ", std::filesystem::path(traj.path()).filename().string());
   o.xLabel = concat("x (m); snapshot k is drawn shifted right by k * ",
@@ -253,12 +277,7 @@ std::optional<SvgPlot> bandFigure(const std::vector<const RunFolder*>& runs, Svg
   SvgPlot plot(o);
   std::size_t k = 0;
   double xlo = std::numeric_limits<double>::infinity(), xhi = -xlo;
-  for (const double t : times) {
-    if (!(t >= t0 - 0.5 * tolerance && t <= t1 + 0.5 * tolerance)) {
-      skipped.push_back(t);
-      continue;
-    }
-    const std::size_t row = traj.rowAt(t);
+  for (const std::size_t row : rows) {
     const StickFigure f = StickFigure::fromRow(traj, row, fo.geometry);
     SvgSeries s;
     char buf[48];
@@ -279,7 +298,7 @@ std::optional<SvgPlot> bandFigure(const std::vector<const RunFolder*>& runs, Svg
     ++k;
   }
   if (k == 0) {
-    why = concat("no snapshot time lies in the recording (", t0, " .. ", t1, " s)");
+    why = detail::noSnapshotReason(traj);
     return std::nullopt;
   }
   SvgSeries floor;

@@ -6,9 +6,15 @@ if(NOT AEGSBFN_BUILD_EXAMPLES)
   return()
 endif()
 
-aegsbfn_add_test(test_tools
-                 SOURCES test_tools_readers.cpp test_tools_figures.cpp test_tools_programs.cpp
-                 LIBS nlohmann_json::nlohmann_json LABELS unit tools)
+# The front-view tests read the HOAP-1 URDF, which needs the Simbody bridge.
+set(_tools_sources test_tools_readers.cpp test_tools_figures.cpp test_tools_programs.cpp
+                   test_tools_stamping.cpp)
+set(_tools_libs nlohmann_json::nlohmann_json)
+if(TARGET aegsbfn::simbody)
+  list(APPEND _tools_sources test_tools_front.cpp)
+  list(APPEND _tools_libs aegsbfn::simbody)
+endif()
+aegsbfn_add_test(test_tools SOURCES ${_tools_sources} LIBS ${_tools_libs} LABELS unit tools)
 target_include_directories(test_tools PRIVATE ${PROJECT_SOURCE_DIR}/examples/tools
                                               ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_tools PRIVATE
