@@ -227,9 +227,20 @@ struct StampingSetup {
               << toString(t.direction()) << ", p in [" << s.pMin << ", " << s.pMax
               << "] m, idle-foot peak clearance per step (mm):";
     for (double c : s.clearance) std::cout << ' ' << std::round(c * 10000.0) / 10.0;
+    // The returns show what the reward asks of a learner: under the eq. 22
+    // reading a short trial that keeps p still can be worth more than the
+    // whole template's sway (docs/stamping.md, "What the reward asks for").
+    const double gamma = agent.learner.critic.gamma;
+    double total = 0.0, discounted = 0.0, weight = 1.0;
+    for (const auto& step : t.stepLog()) {
+      total += step.reward;
+      discounted += weight * step.reward;
+      weight *= gamma;
+    }
     std::cout << "; IK solves " << s.ik.solves << ", not converged " << s.ik.notConverged
               << ", singular " << s.ik.singular << ", joint limit " << s.ik.jointLimit
-              << "; logs in " << dir.string() << "\n";
+              << "; return " << total << ", discounted at agent.gamma = " << gamma << ": "
+              << discounted << "; logs in " << dir.string() << "\n";
   }
 
   template <class Agent>

@@ -328,6 +328,43 @@ TEST_CASE("StampingTask: the hold baseline falls to the right at the first lift"
   CHECK(tr.reward == -20.0);
 }
 
+// What the reward asks for (docs/stamping.md): the returns of the two
+// baselines, from the start, over the step log.
+double discountedReturn(const StampingTask& t, double gamma) {
+  double g = 0.0, w = 1.0;
+  for (const auto& r : t.stepLog()) {
+    g += w * r.reward;
+    w *= gamma;
+  }
+  return g;
+}
+
+TEST_CASE(
+    "StampingTask: the eq. 22 reading values the hold baseline's fall above the template's "
+    "stamping; the fall-only reward values the stamping above the fall",
+    "[stamping]") {
+  for (const double weight : {20.0, 0.0}) {
+    StampingParams p;
+    p.rewardWeight = weight;
+    StampingTask scripted(p), hold(p);
+    scripted.setRecording(true);
+    hold.setRecording(true);
+    runTrial(scripted, [](const StampingTask& task) { return task.idealAction(); });
+    runTrial(hold, [](const StampingTask&) { return StampingTask::Action(0.0); });
+    REQUIRE(scripted.success());
+    REQUIRE_FALSE(hold.success());
+    for (const double gamma : {0.9, 0.99, 1.0}) {
+      INFO("reward_weight " << weight << ", gamma " << gamma << ": scripted "
+                            << discountedReturn(scripted, gamma) << ", hold "
+                            << discountedReturn(hold, gamma));
+      if (weight > 0.0)  // the sway the robot needs costs more than the fall it avoids
+        CHECK(discountedReturn(hold, gamma) > discountedReturn(scripted, gamma));
+      else
+        CHECK(discountedReturn(scripted, gamma) > discountedReturn(hold, gamma));
+    }
+  }
+}
+
 TEST_CASE("StampingTask: a waist pushed far left falls to the left", "[stamping]") {
   StampingParams p;
   p.pMax = 0.06;
