@@ -15,7 +15,8 @@ namespace aegsbfn::test {
 
 using TestAgent = ActorCritic<2, 1, AeGsbfnGrowth, AeGsbfnGrowth, LowPassNoise, double>;
 
-inline TestAgent makeTestAgent(std::uint64_t seed, double gamma = 0.95) {
+inline TestAgent makeTestAgent(std::uint64_t seed, double gamma = 0.95,
+                               GaussianSoftmaxNetworkParams network = {}) {
   ActorCriticParams p;
   p.critic.gamma = gamma;
   p.dt = 0.05;
@@ -31,8 +32,9 @@ inline TestAgent makeTestAgent(std::uint64_t seed, double gamma = 0.95) {
   n.sigma = 0.8;
   using ActorNet = TestAgent::ActorNetwork;
   using CriticNet = TestAgent::CriticNetwork;
-  return TestAgent(p, ActorNet(ActorNet::Shape::uniform(2, 4.0)),
-                   CriticNet(CriticNet::Shape::uniform(2, 4.0)), g, g, n, RandomStream(seed));
+  return TestAgent(p, ActorNet(ActorNet::Shape::uniform(2, 4.0), 1, network),
+                   CriticNet(CriticNet::Shape::uniform(2, 4.0), 1, network), g, g, n,
+                   RandomStream(seed));
 }
 
 /// The monitor row of a trial (t = 0: wall time is not compared).

@@ -218,6 +218,44 @@ TEST_CASE("agent load checks hyper-parameters and leaves the target on any error
       Catch::Contains("expected 'actor-critic/ae-gsbfn+ae-gsbfn/low-pass', got 'gsbfn-network'"));
 }
 
+TEST_CASE(
+    "agent load: a file whose networks reserved another initial capacity loads, the target "
+    "keeps its own and learns on bit for bit; another max_units is refused",
+    "[io][agent][validation]") {
+  const std::uint64_t seed = test::testSeed(303);
+  // capacity 2: the saved agent's networks reallocate while they grow
+  TestAgent saved = test::makeTestAgent(seed, 0.95, {.maxUnits = 100000, .initialCapacity = 2});
+  run(saved, 6, seed);
+  REQUIRE(saved.actorNetwork().units() > 2);
+  const auto bytes = io::encodeAgentCheckpoint(saved);
+  TestAgent loaded = test::makeTestAgent(seed + 1);  // the default capacity, 128
+  io::decodeAgentCheckpoint(bytes, "mem", loaded);
+  CHECK(loaded.actorNetwork().params().initialCapacity == 128);
+  CHECK(loaded.criticNetwork().params().initialCapacity == 128);
+  CHECK(loaded.actorNetwork().units() == saved.actorNetwork().units());
+  CHECK(loaded.counters() == saved.counters());
+  // the same learning from here on, row for row
+  const auto a = run(saved, 6, seed), b = run(loaded, 6, seed);
+  REQUIRE(a.size() == b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    INFO("trial " << k + 1);
+    CHECK(io::sameExceptTime(a[k], b[k]));
+  }
+  CHECK(loaded.actorNetwork().units() == saved.actorNetwork().units());
+
+  // max_units is a setting of the agent, not a reservation
+  TestAgent capped = test::makeTestAgent(seed, 0.95, {.maxUnits = 5000});
+  const auto before = core(capped);
+  try {
+    io::decodeAgentCheckpoint(bytes, "ckpt.aegc", capped);
+    FAIL("loaded into an agent with another max_units");
+  } catch (const io::CheckpointError& e) {
+    CHECK(e.field() == "header.hyper_parameter 'actor_network.max_units'");
+    CHECK_THAT(e.problem(), Catch::StartsWith("the file has 1e+05, the target agent has 5000"));
+  }
+  CHECK(core(capped) == before);
+}
+
 TEST_CASE("agent save is refused inside a trial and with a non-finite parameter", "[io][agent]") {
   test::ScratchDir dir("agent-refuse");
   TestAgent agent = test::makeTestAgent(9);

@@ -125,8 +125,20 @@ template <int S, int A, class AG, class CG, class N, class Scalar>
   return encodeCheckpoint(c);
 }
 
+namespace detail {
+/// A network's initial capacity only reserves memory: it changes neither the
+/// units nor any result, so a file written with another one loads, and the
+/// target keeps its own (the file's value is still range-checked).
+inline bool isReservation(const std::string& hyperParameter) {
+  const std::string suffix = "_network.initial_capacity";
+  return hyperParameter.size() > suffix.size() &&
+         hyperParameter.compare(hyperParameter.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+}  // namespace detail
+
 /// Decodes an agent checkpoint into target (strong guarantee: on any
-/// CheckpointError the target is unchanged).
+/// CheckpointError the target is unchanged). Every hyper-parameter must be
+/// the target's but the networks' initial capacities (detail::isReservation).
 template <int S, int A, class AG, class CG, class N, class Scalar>
 void decodeAgentCheckpoint(std::span<const std::uint8_t> bytes, const std::string& source,
                            ActorCritic<S, A, AG, CG, N, Scalar>& target) {
@@ -157,7 +169,7 @@ void decodeAgentCheckpoint(std::span<const std::uint8_t> bytes, const std::strin
     if (have[k].name != want[k].name)
       fail(concat("header.hyper_parameter[", k, "]"),
            concat("the file has '", have[k].name, "', the target has '", want[k].name, "'"));
-    if (have[k].value != want[k].value)
+    if (have[k].value != want[k].value && !detail::isReservation(have[k].name))
       fail(concat("header.hyper_parameter '", have[k].name, "'"),
            concat("the file has ", formatNumber(have[k].value), ", the target agent has ",
                   formatNumber(want[k].value),
@@ -166,11 +178,15 @@ void decodeAgentCheckpoint(std::span<const std::uint8_t> bytes, const std::strin
   if (c.header.randomStreams.size() != 1 || c.header.randomStreams[0].name != "agent")
     fail("header.random_streams", "expected exactly one stream named 'agent'");
 
+  // The networks are rebuilt with the target's initial capacity (see
+  // isReservation): the file's is validated, then not used.
   ByteReader ra = c.section("ACTN").reader(source);
-  typename Agent::ActorNetwork actor = readNetwork<typename Agent::ActorNetwork>(ra, "actor");
+  typename Agent::ActorNetwork actor = readNetwork<typename Agent::ActorNetwork>(
+      ra, "actor", target.actorNetwork().params().initialCapacity);
   ra.expectEnd("actor");
   ByteReader rc = c.section("CRTN").reader(source);
-  typename Agent::CriticNetwork critic = readNetwork<typename Agent::CriticNetwork>(rc, "critic");
+  typename Agent::CriticNetwork critic = readNetwork<typename Agent::CriticNetwork>(
+      rc, "critic", target.criticNetwork().params().initialCapacity);
   rc.expectEnd("critic");
   if (actor.stateDim() != target.stateDim() || actor.outDim() != target.actionDim() ||
       critic.stateDim() != target.stateDim())
@@ -182,16 +198,14 @@ void decodeAgentCheckpoint(std::span<const std::uint8_t> bytes, const std::strin
     fail("header.units",
          concat("header says ", c.header.unitsPerNetwork[0], " and ", c.header.unitsPerNetwork[1],
                 " units, the records hold ", actor.units(), " and ", critic.units()));
-  // The records carry their own capacity settings; they must be the target's
-  // (the header's copies were compared above), or a load would silently
-  // change the agent's configuration.
+  // The records carry their own unit caps; they must be the target's (the
+  // header's copies were compared above), or a load would silently change
+  // the agent's configuration. The initial capacity is the target's already.
   const auto checkCapacity = [&](const auto& loaded, const auto& current, const char* name) {
-    if (loaded.params().maxUnits != current.params().maxUnits ||
-        loaded.params().initialCapacity != current.params().initialCapacity)
+    if (loaded.params().maxUnits != current.params().maxUnits)
       fail(concat(name, ".params"),
-           concat("the record has max_units ", loaded.params().maxUnits, ", initial_capacity ",
-                  loaded.params().initialCapacity, "; the target has ", current.params().maxUnits,
-                  ", ", current.params().initialCapacity));
+           concat("the record has max_units ", loaded.params().maxUnits, "; the target has ",
+                  current.params().maxUnits));
   };
   checkCapacity(actor, target.actorNetwork(), "actor");
   checkCapacity(critic, target.criticNetwork(), "critic");

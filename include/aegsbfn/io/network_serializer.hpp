@@ -106,8 +106,13 @@ void writeNetwork(ByteWriter& w, const GaussianSoftmaxNetwork<StateDim, OutDim, 
 /// Reads and validates a network record into a new network.
 /// @tparam Net a GaussianSoftmaxNetwork type (its fixed dimensions must match).
 /// @param name field prefix for messages, e.g. "actor".
+/// @param initialCapacity when given, the new network's initial capacity
+///        instead of the record's (which is validated all the same): a
+///        reservation of memory that changes no result (agent_checkpoint.hpp
+///        loads into an agent that keeps its own).
 template <class Net>
-[[nodiscard]] Net readNetwork(ByteReader& r, std::string_view name) {
+[[nodiscard]] Net readNetwork(ByteReader& r, std::string_view name,
+                              std::optional<Index> initialCapacity = std::nullopt) {
   using Scalar = typename Net::ScalarType;
   using L = CheckpointLimits;
   const std::string p(name);
@@ -187,6 +192,7 @@ template <class Net>
   r.require(concat(p, ".units (", units, " records of ", perUnit, " bytes)"),
             std::size_t(units) * perUnit);
 
+  if (initialCapacity) params.initialCapacity = *initialCapacity;
   Net net(std::move(*shape), Index(outDim), params);
   typename Net::StateVector c(stateDim);
   std::vector<std::uint64_t> ids;
