@@ -119,16 +119,21 @@ struct AlwaysSucceeds {
   [[nodiscard]] bool success() const { return true; }
 };
 static_assert(Task<AlwaysSucceeds>);
+
+using SettlingAgent = ActorCritic<2, 1, AGsbfnGrowth, AGsbfnGrowth, ValueScaledLowPassNoise>;
+
+SettlingAgent makeSettlingAgent() {
+  ActorCriticParams p;
+  p.actor.uMax = {1.0};
+  auto shape = ShapeMatrix<2>::uniform(2, 1.0);
+  return SettlingAgent(p, SettlingAgent::ActorNetwork(shape), SettlingAgent::CriticNetwork(shape),
+                       {}, {}, {.lowPass = {.sigma = 0.3}}, RandomStream(1));
+}
 }  // namespace
 
 TEST_CASE("settlingCallback: train() trials settle the agent's noise to the floor",
           "[learning][settling]") {
-  using Agent = ActorCritic<2, 1, AGsbfnGrowth, AGsbfnGrowth, ValueScaledLowPassNoise>;
-  ActorCriticParams p;
-  p.actor.uMax = {1.0};
-  auto shape = ShapeMatrix<2>::uniform(2, 1.0);
-  Agent agent(p, Agent::ActorNetwork(shape), Agent::CriticNetwork(shape), {}, {},
-              {.lowPass = {.sigma = 0.3}}, RandomStream(1));
+  SettlingAgent agent = makeSettlingAgent();
   SuccessSettling settling({.window = 10, .floor = 0.25});
   AlwaysSucceeds task;
   TrainOptions o;
@@ -145,12 +150,7 @@ TEST_CASE(
     "greedy gating: a greedy episode after every N-th trial is what the settling records, "
     "and it leaves the agent's counters as they are",
     "[learning][settling]") {
-  using Agent = ActorCritic<2, 1, AGsbfnGrowth, AGsbfnGrowth, ValueScaledLowPassNoise>;
-  ActorCriticParams p;
-  p.actor.uMax = {1.0};
-  auto shape = ShapeMatrix<2>::uniform(2, 1.0);
-  Agent agent(p, Agent::ActorNetwork(shape), Agent::CriticNetwork(shape), {}, {},
-              {.lowPass = {.sigma = 0.3}}, RandomStream(1));
+  SettlingAgent agent = makeSettlingAgent();
   SuccessSettling settling({.window = 10, .floor = 0.25});
   AlwaysSucceeds task;
 

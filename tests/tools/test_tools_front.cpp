@@ -23,6 +23,7 @@
 
 using namespace aegsbfn::tools;
 using aegsbfn::test::fixtureRuns;
+using aegsbfn::test::quoted;
 using aegsbfn::test::readFile;
 using aegsbfn::test::runCommand;
 using aegsbfn::test::ScratchDir;
@@ -80,10 +81,6 @@ std::string trajectoryCsv(const std::vector<std::array<double, 19>>& rows) {
     s << ",1\n";
   }
   return s.str();
-}
-
-std::string quoted(const std::filesystem::path& p) {
-  return "'" + p.string() + "'";
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "xml_checker.hpp"
 
 using aegsbfn::test::fixtureRuns;
+using aegsbfn::test::quoted;
 using aegsbfn::test::readFile;
 using aegsbfn::test::runCommand;
 using aegsbfn::test::ScratchDir;
@@ -23,12 +24,6 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-std::string quoted(const std::filesystem::path& p) {
-  std::string s(1, '\'');
-  s += p.string();
-  s += '\'';
-  return s;
-}
 
 std::size_t polylinesOf(const std::string& svgText, const std::string& label) {
   const auto svg = XmlChecker::parse(svgText);

@@ -21,6 +21,7 @@
 #include "xml_checker.hpp"
 
 using namespace aegsbfn::tools;
+using aegsbfn::test::quoted;
 using aegsbfn::test::readFile;
 using aegsbfn::test::runCommand;
 using aegsbfn::test::ScratchDir;
@@ -101,10 +102,6 @@ std::string noteOf(const XmlElement& svg) {
   for (const XmlElement* t : svg.all("text"))
     if (const auto* c = t->attribute("class"); c && *c == "note") return t->text;
   return "";
-}
-
-std::string quoted(const std::filesystem::path& p) {
-  return "'" + p.string() + "'";
 }
 
 }  // namespace

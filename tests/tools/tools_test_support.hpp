@@ -50,6 +50,16 @@ inline std::string readFile(const std::filesystem::path& p) {
   return s.str();
 }
 
+/// p in single quotes, for a shell command line (the fixtures' paths hold no
+/// quote). Appended piece by piece: g++ 12 at -O3 warns (-Wrestrict, a false
+/// positive) on "'" + s + "'".
+inline std::string quoted(const std::filesystem::path& p) {
+  std::string s(1, '\'');
+  s += p.string();
+  s += '\'';
+  return s;
+}
+
 struct RunResult {
   int exitCode = -1;
   std::string output;  ///< stdout and stderr together
