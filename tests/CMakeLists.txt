@@ -41,9 +41,10 @@ endfunction()
 # catch_discover_tests splits a test name at ';' (a CMake list separator):
 # such a test is registered under a truncated name that matches no test
 # case, so CTest "passes" it without running anything. Names must not hold
-# one; this check fails naming the offending lines.
+# one; this check reads each TEST_CASE's name, string literals continued
+# over several lines included, and fails printing the part that holds one.
 add_test(NAME "test names hold no ';'"
-         COMMAND sh -c "! grep -rn 'TEST_CASE(\"[^\"]*;' '${CMAKE_CURRENT_SOURCE_DIR}'")
+         COMMAND sh -c "! grep -rPzo --include=*.cpp 'TEST_CASE\\(\\s*(?:\"[^\"\\n]*\"\\s*)+' '${CMAKE_CURRENT_SOURCE_DIR}' | tr '\\0' '\\n' | grep ';'")
 set_tests_properties("test names hold no ';'" PROPERTIES LABELS unit-lint)
 
 add_subdirectory(core)

@@ -265,7 +265,7 @@ TEST_CASE("ParameterTable: only an optional list may be empty, and [] round-trip
 }
 
 TEST_CASE(
-    "number parser: whole numbers exact in their type's range, reals finite; no wrap or "
+    "number parser: whole numbers exact in their type's range, reals finite, no wrap or "
     "saturation",
     "[programs][config]") {
   std::string why;
@@ -300,7 +300,7 @@ TEST_CASE(
 
 TEST_CASE(
     "ParameterTable: duplicate keys, repeated sections and a second document are errors "
-    "naming FILE:LINE; flags get the same number messages",
+    "naming FILE:LINE, and flags get the same number messages",
     "[programs][config]") {
   double gamma = 0.9, beta = 0.1;
   std::int64_t trials = 5;

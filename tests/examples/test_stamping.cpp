@@ -341,7 +341,7 @@ double discountedReturn(const StampingTask& t, double gamma) {
 
 TEST_CASE(
     "StampingTask: the eq. 22 reading values the hold baseline's fall above the template's "
-    "stamping; the fall-only reward values the stamping above the fall",
+    "stamping, and the fall-only reward values the stamping above the fall",
     "[stamping]") {
   for (const double weight : {20.0, 0.0}) {
     StampingParams p;

@@ -220,7 +220,7 @@ TEST_CASE("agent load checks hyper-parameters and leaves the target on any error
 
 TEST_CASE(
     "agent load: a file whose networks reserved another initial capacity loads, the target "
-    "keeps its own and learns on bit for bit; another max_units is refused",
+    "keeps its own and learns on bit for bit, and another max_units is refused",
     "[io][agent][validation]") {
   const std::uint64_t seed = test::testSeed(303);
   // capacity 2: the saved agent's networks reallocate while they grow
