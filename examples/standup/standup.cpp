@@ -104,6 +104,7 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
   template <class Agent>
   std::optional<int> beforeTraining(Agent& a, StandUpTask& t,
                                     const std::optional<std::filesystem::path>& out) {
+    if (!inspect.empty() || replay) t.setEvaluation(true);  // from the evaluations' start
     if (!inspect.empty()) return inspectCheckpoints(a, t, out);
     if (!replay) {
       if (settleGreedyEvery < 0)

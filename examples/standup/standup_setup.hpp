@@ -110,6 +110,13 @@ struct StandUpSetup {
     t.add("task.start_target_offset", &task.startTargetOffset,
           "start servo targets minus start_angles (hip, knee, ankle), rad; held while settling");
     t.add("task.seat_height", &task.seatHeight, "seat-top height, m (0: chair.urdf's 0.108 m)");
+    t.add("task.start_draw_joint_angle", &task.startDrawJointAngle,
+          "drawn learning starts: +- rad on each start angle (0 on all three start_draw_* "
+          "keys: every trial starts from the one settled posture; evaluations always do)");
+    t.add("task.start_draw_seat_height", &task.startDrawSeatHeight,
+          "drawn learning starts: +- m on the seat height");
+    t.add("task.start_draw_trunk_pitch", &task.startDrawTrunkPitch,
+          "drawn learning starts: +- rad on the start trunk pitch");
     t.add("task.l_stand", &task.lStand, "chest (chest_imu) height standing, m");
     t.add("task.l_down", &task.lDown, "chest height fallen, m; below it the trial fails");
     t.add("task.height_weight", &task.heightWeight,

@@ -50,6 +50,7 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -198,6 +199,22 @@ struct StandUpParams {
   double pushForce = 0.0;
   double pushStart = 5.0;    ///< s from the trial's start
   double pushSeconds = 0.2;  ///< s
+  /// Drawn learning starts (ours, not the paper's, whose start is one
+  /// posture): while these are not all 0, each learning trial's reset draws
+  /// its start angles (each within +- startDrawJointAngle, rad), seat height
+  /// (+- startDrawSeatHeight, m) and start trunk pitch (+-
+  /// startDrawTrunkPitch, rad) uniformly around the values above, as
+  /// perturbedStart does, and settles the plant there; greedy evaluations
+  /// (setEvaluation) start from the values themselves. All 0, the default:
+  /// every trial starts from the one settled posture.
+  double startDrawJointAngle = 0.0;
+  double startDrawSeatHeight = 0.0;
+  double startDrawTrunkPitch = 0.0;
+
+  /// True when learning trials draw their starts (see startDrawJointAngle).
+  [[nodiscard]] bool drawsStarts() const noexcept {
+    return startDrawJointAngle > 0.0 || startDrawSeatHeight > 0.0 || startDrawTrunkPitch > 0.0;
+  }
 
   /// Throws std::invalid_argument listing every problem.
   void validate() const {
@@ -236,6 +253,9 @@ struct StandUpParams {
     p.requireFinite("push_force", pushForce);
     p.requireNonNegative("push_start", pushStart);
     p.requireNonNegative("push_seconds", pushSeconds);
+    p.requireNonNegative("start_draw_joint_angle", startDrawJointAngle);
+    p.requireNonNegative("start_draw_seat_height", startDrawSeatHeight);
+    p.requireNonNegative("start_draw_trunk_pitch", startDrawTrunkPitch);
     if (!(balanceSeconds >= 0.0 && balanceSeconds <= trialSeconds))
       p.add("balance_seconds must be in [0, trial_seconds = ", trialSeconds, "], got ",
             balanceSeconds);
@@ -325,27 +345,21 @@ class StandUpTask {
 
   using Params = StandUpParams;
 
-  explicit StandUpTask(Params params = {}) : params_(validated(std::move(params))) {
-    SagittalHumanoidOptions o;
-    o.plant.controlStep = params_.dt;
-    o.plant.chair = ChairSeat::fromModel(readUrdf(params_.chairUrdf));
-    if (params_.seatHeight > 0.0) o.plant.chair.height = params_.seatHeight;
-    o.initialAngles = Eigen::Vector3d(params_.startAngles.data());
-    o.initialHipX = params_.startHipX;
-    o.initialTrunkPitch = params_.startTrunkPitch;
-    o.settleTargetOffset = Eigen::Vector3d(params_.startTargetOffset.data());
-    startTargets_ = o.initialAngles + o.settleTargetOffset;
-    o.plant.gains.clear();
-    for (std::size_t j = 0; j < 3; ++j)
-      o.plant.gains.push_back({o.model.joints[j], {params_.servoKp[j], params_.servoKd[j]}});
-    plant_ = std::make_unique<SagittalHumanoid>(readUrdf(params_.robotUrdf), std::move(o));
+  explicit StandUpTask(Params params = {})
+      : params_(validated(std::move(params))),
+        robot_(readUrdf(params_.robotUrdf)),
+        chair_(ChairSeat::fromModel(readUrdf(params_.chairUrdf))) {
+    if (params_.seatHeight > 0.0) chair_.height = params_.seatHeight;
+    nominal_ = makePlant(params_);
+    plant_ = nominal_.get();
+    const Eigen::Vector3d startTargets = startTargetsOf(*plant_);
     const Eigen::VectorXd& lo = plant_->lowerLimits();
     const Eigen::VectorXd& hi = plant_->upperLimits();
     lower_ = lo.head<3>();
     upper_ = hi.head<3>();
     narrowTargetRange(lo.head<3>(), hi.head<3>());
     for (Index j = 0; j < 3; ++j) {
-      const double a = params_.startAngles[std::size_t(j)], t = startTargets_[j];
+      const double a = params_.startAngles[std::size_t(j)], t = startTargets[j];
       if (!(a >= lower_[j] && a <= upper_[j]))
         throwInvalidArgument("StandUpTask", "start_angles[", j, "] = ", a,
                              " rad is outside the target range [", lower_[j], ", ", upper_[j], "]");
@@ -362,11 +376,36 @@ class StandUpTask {
     restart();
   }
 
-  /// The start is deterministic (the seated, settled state); rng is unused.
-  State reset(RandomStream& /*rng*/) {
+  /// The next trial's start: the settled seated posture of the params, or,
+  /// for a learning trial with drawn starts (Params::drawsStarts() and not
+  /// setEvaluation), a posture drawn from rng (perturbedStart's draws, no
+  /// push) on which a fresh plant settles. Without drawn starts rng is unused.
+  State reset(RandomStream& rng) {
+    if (params_.drawsStarts() && !evaluation_) {
+      StandUpPerturbationParams ranges;
+      ranges.jointAngle = params_.startDrawJointAngle;
+      ranges.seatHeight = params_.startDrawSeatHeight;
+      ranges.trunkPitch = params_.startDrawTrunkPitch;
+      ranges.pushForce = 0.0;
+      Params base = params_;
+      base.seatHeight = chair_.height;
+      drawn_ = makePlant(perturbedStart(base, ranges, rng, lower_, upper_));
+      plant_ = drawn_.get();
+    } else {
+      plant_ = nominal_.get();
+    }
     restart();
     return state_;
   }
+
+  /// Evaluation starts on (greedy episodes, replays) or off (learning
+  /// trials); takes effect at the next reset. On, every trial starts from
+  /// the params' own posture even when learning trials draw theirs.
+  /// evaluateGreedy switches it on for its episodes. Returns the previous
+  /// setting.
+  bool setEvaluation(bool on) noexcept { return std::exchange(evaluation_, on); }
+  /// The current trial's plant starts from a drawn posture.
+  [[nodiscard]] bool drawnStart() const noexcept { return plant_ == drawn_.get(); }
 
   Transition<State> step(const Action& action) {
     AEGSBFN_ASSERT(status_ == StandUpStatus::Running, "StandUpTask::step after the trial ended");
@@ -516,6 +555,28 @@ class StandUpTask {
     return p;
   }
 
+  /// A plant seated in p's start posture and settled there.
+  [[nodiscard]] std::unique_ptr<SagittalHumanoid> makePlant(const Params& p) const {
+    SagittalHumanoidOptions o;
+    o.plant.controlStep = p.dt;
+    o.plant.chair = chair_;
+    if (p.seatHeight > 0.0) o.plant.chair.height = p.seatHeight;
+    o.initialAngles = Eigen::Vector3d(p.startAngles.data());
+    o.initialHipX = p.startHipX;
+    o.initialTrunkPitch = p.startTrunkPitch;
+    o.settleTargetOffset = Eigen::Vector3d(p.startTargetOffset.data());
+    o.plant.gains.clear();
+    for (std::size_t j = 0; j < 3; ++j)
+      o.plant.gains.push_back({o.model.joints[j], {p.servoKp[j], p.servoKd[j]}});
+    return std::make_unique<SagittalHumanoid>(robot_, std::move(o));
+  }
+
+  /// The servo targets a plant settled under and starts its trials with.
+  [[nodiscard]] static Eigen::Vector3d startTargetsOf(const SagittalHumanoid& plant) {
+    const SagittalHumanoidOptions& o = plant.sagittalOptions();
+    return o.initialAngles + o.settleTargetOffset;
+  }
+
   /// Applies target_lower / target_upper within the joint limits [lo, hi].
   void narrowTargetRange(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
     ProblemList p("StandUpTask");
@@ -536,7 +597,7 @@ class StandUpTask {
   void restart() {
     const HardwareStatus st = plant_->reset();
     if (!st) throw std::runtime_error("StandUpTask: plant reset failed: " + st.detail);
-    targets_ = startTargets_;
+    targets_ = startTargetsOf(*plant_);
     obs_ = plant_->observe();
     state_ = stateOf(obs_);
     if (recorder_) {
@@ -571,10 +632,14 @@ class StandUpTask {
   }
 
   Params params_;
-  std::unique_ptr<SagittalHumanoid> plant_;
+  RobotModel robot_;
+  ChairSeat chair_;  ///< the chair file's seat at the params' seat height
+  std::unique_ptr<SagittalHumanoid> nominal_;  ///< settled in the params' posture
+  std::unique_ptr<SagittalHumanoid> drawn_;    ///< the last drawn start's (or null)
+  SagittalHumanoid* plant_ = nullptr;          ///< the current trial's: nominal_ or drawn_
+  bool evaluation_ = false;
   std::optional<TrajectoryRecorder> recorder_;
   Eigen::Vector3d lower_, upper_;
-  Eigen::Vector3d startTargets_;  ///< start_angles + start_target_offset
   Eigen::Vector3d targets_ = Eigen::Vector3d::Zero();
   SagittalObservation obs_;
   State state_ = State::Zero();

@@ -843,6 +843,38 @@ TEST_CASE("aegsbfn-standup: a short run writes every output, --resume continues 
   fs::remove_all(b);
 }
 
+TEST_CASE(
+    "aegsbfn-standup: with drawn learning starts a resumed run repeats the uninterrupted one, "
+    "and its trials start elsewhere than the fixed start's",
+    "[standup][program]") {
+  const fs::path preset =
+      fs::path(__FILE__).parent_path() / "../../examples/standup/presets/drawn-starts.yaml";
+  const fs::path a = freshDir("drawn-a"), b = freshDir("drawn-b"), fixed = freshDir("drawn-f");
+  const std::string cfg = " --config " + preset.string();
+  REQUIRE(run("--trials 4 --seed 3 --eval 1 --checkpoint-every 2" + cfg + " --out " +
+              a.string()) == 0);
+  REQUIRE(run("--trials 2 --seed 3 --eval 1 --checkpoint-every 2" + cfg + " --out " +
+              b.string()) == 0);
+  REQUIRE(run("--trials 4 --extend-trials --eval 1 --config " + (b / "config.yaml").string() +
+              " --resume " + (b / "checkpoints/checkpoint-0000000002.aegc").string() + " --out " +
+              b.string()) == 0);
+  CHECK(rowsWithoutTime(b / "monitor.csv") == rowsWithoutTime(a / "monitor.csv"));
+  CHECK(lines(b / "trials.csv") == lines(a / "trials.csv"));
+  const YAML::Node sa = YAML::LoadFile((a / "summary.json").string());
+  const YAML::Node sb = YAML::LoadFile((b / "summary.json").string());
+  CHECK(sb["eval_mean_return"].as<double>() == sa["eval_mean_return"].as<double>());
+
+  // the first trial's start is a drawn posture: its trajectory's first row differs
+  REQUIRE(run("--trials 1 --seed 3 --eval 0 --out " + fixed.string()) == 0);
+  const std::vector<std::string> drawn = lines(a / "trajectory-trial-00001.csv");
+  const std::vector<std::string> nominal = lines(fixed / "trajectory-trial-00001.csv");
+  REQUIRE(drawn.size() > 1);
+  REQUIRE(nominal.size() > 1);
+  CHECK(drawn[0] == nominal[0]);  // the same columns
+  CHECK(drawn[1] != nominal[1]);
+  for (const fs::path& p : {a, b, fixed}) fs::remove_all(p);
+}
+
 TEST_CASE("aegsbfn-runs: one folder per (seed, method), seed-major, a rerun skips them",
           "[standup][program]") {
   const fs::path out = freshDir("runs"), log = out.string() + ".stdout";
@@ -985,6 +1017,65 @@ TEST_CASE("perturbedStart: every quantity drawn within its range, zero ranges ke
   CHECK_THROWS_WITH(perturbedStart(base, bad, rng, lo, hi),
                     Catch::Contains("joint_angle must be finite and >= 0, got -0.1") &&
                         Catch::Contains("push_seconds must be finite and >= 0, got nan"));
+}
+
+TEST_CASE(
+    "StandUpTask: a drawn learning start is the settled posture a task built there starts in, and "
+    "evaluations and the defaults start from the one nominal posture",
+    "[standup]") {
+  const StandUpParams nominal = standUpExperimentParams();
+  StandUpTask fixed(nominal);
+  RandomStream r1(1), r2(2);
+  const StandUpTask::State s0 = fixed.reset(r1);
+  CHECK(fixed.reset(r2) == s0);  // without draws the stream is unused
+  CHECK_FALSE(fixed.drawnStart());
+
+  StandUpParams p = nominal;
+  p.startDrawJointAngle = 0.03;
+  p.startDrawSeatHeight = 0.003;
+  p.startDrawTrunkPitch = 0.03;
+  StandUpTask task(p);
+  CHECK(task.state() == s0);  // built on the nominal start
+  StandUpPerturbationParams ranges;
+  ranges.jointAngle = 0.03;
+  ranges.seatHeight = 0.003;
+  ranges.trunkPitch = 0.03;
+  ranges.pushForce = 0.0;
+  for (std::uint64_t k = 0; k < 3; ++k) {
+    RandomStream rng = RandomStream(7).split(k);
+    RandomStream copy = rng;
+    const StandUpTask::State s = task.reset(rng);
+    CHECK(task.drawnStart());
+    CHECK(task.observation().onSeat);
+    CHECK(s != s0);
+    // the oracle: a task whose own start is the drawn posture
+    StandUpParams base = p;
+    base.seatHeight = 0.108;  // chair.urdf's
+    StandUpParams at = perturbedStart(base, ranges, copy, task.targetLower(), task.targetUpper());
+    at.startDrawJointAngle = at.startDrawSeatHeight = at.startDrawTrunkPitch = 0.0;
+    CHECK(StandUpTask(at).state() == s);
+    double moved = 0.0;
+    for (Index j : {0, 2, 4}) {
+      CHECK(std::abs(s[j] - s0[j]) <= 0.03 + 0.02);  // the draw, and what settling adds
+      moved = std::max(moved, std::abs(s[j] - s0[j]));
+    }
+    CHECK(moved > 1e-3);
+    CHECK(task.step(StandUpTask::Action::Zero()).reward < 0.0);
+  }
+
+  CHECK_FALSE(task.setEvaluation(true));
+  RandomStream any(9);
+  CHECK(task.reset(any) == s0);
+  CHECK_FALSE(task.drawnStart());
+  CHECK(task.setEvaluation(false));
+  CHECK(task.reset(any) != s0);
+
+  StandUpParams bad = nominal;
+  bad.startDrawSeatHeight = -0.001;
+  bad.startDrawTrunkPitch = std::nan("");
+  CHECK_THROWS_WITH(StandUpTask(bad),
+                    Catch::Contains("start_draw_seat_height must be finite and >= 0, got -0.001") &&
+                        Catch::Contains("start_draw_trunk_pitch must be finite and >= 0, got nan"));
 }
 
 TEST_CASE("StandUpTask: a push on the trunk while standing changes the trial, none leaves it",

@@ -7,10 +7,12 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "aegsbfn/growth/ae_gsbfn.hpp"
 #include "aegsbfn/learning/actor_critic.hpp"
+#include "aegsbfn/learning/evaluate.hpp"
 #include "aegsbfn/learning/train.hpp"
 #include "aegsbfn/learning/white_gaussian_noise.hpp"
 #include "learning_test_support.hpp"
@@ -89,7 +91,46 @@ struct NanTask {
   int k_ = 0;
 };
 
+/// A task that learns from one start and is judged from another: reset
+/// records whether setEvaluation was on; one step per trial.
+struct TwoStartTask {
+  using State = Vector<double, 2>;
+  using Action = Vector<double, 1>;
+  State reset(RandomStream&) {
+    resets.push_back(evaluating);
+    return State(evaluating ? 0.0 : 1.0, 0.0);
+  }
+  Transition<State> step(const Action&) {
+    Transition<State> t;
+    t.next = State(0.0, 0.0);
+    t.terminal = true;
+    return t;
+  }
+  bool setEvaluation(bool on) { return std::exchange(evaluating, on); }
+  bool evaluating = false;
+  std::vector<bool> resets;
+};
+
 }  // namespace
+
+TEST_CASE("evaluateGreedy: a task's setEvaluation is on for its episodes and restored after",
+          "[learning][train]") {
+  Agent2<> agent = makeAgent(3);
+  TwoStartTask task;
+  TrainOptions o;
+  o.trials = 2;
+  train(agent, task, o, [](const TrialStats&) {});
+  CHECK(task.resets == std::vector<bool>{false, false});  // learning trials: off
+
+  CHECK(evaluateGreedy(agent, task, 3, 3).episodes == 3);
+  CHECK(task.resets == std::vector<bool>{false, false, true, true, true});
+  CHECK_FALSE(task.evaluating);  // the previous setting, off, restored
+
+  task.evaluating = true;  // a caller that had it on keeps it on
+  (void)evaluateGreedy(agent, task, 1, 3);
+  CHECK(task.evaluating);
+  CHECK(task.resets.back());
+}
 
 TEST_CASE("train() reports per-trial statistics consistent with the steps", "[learning][train]") {
   auto agent = makeAgent(1);

@@ -10,6 +10,10 @@
 // a stream apart from the learning trials' (kTaskResetStream), so an
 // evaluation never replays a training start; a task whose reset draws from
 // the stream (perturbed starts) gets the same starts at every evaluation.
+// A task whose learning starts differ from the start it is judged on may
+// provide `bool setEvaluation(bool on)` (returning the previous setting):
+// the episodes run with it on, and the previous setting is restored after
+// (also when an episode throws).
 // The agent is not changed: greedyAction() reads the actor only, and the
 // agent's counters, traces, noise and random stream are untouched, so
 // evaluating between trials leaves the learning run bit for bit as it is.
@@ -19,6 +23,7 @@
 #pragma once
 
 #include <cmath>
+#include <concepts>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -105,6 +110,20 @@ EvalResult evaluateGreedy(Agent& agent, T& task, std::int64_t n, std::uint64_t s
   EvalResult r;
   r.episodes = n > 0 ? n : 0;
   if (n <= 0) return r;
+  struct EvaluationStarts {  // setEvaluation(true) for the episodes, restored after
+    T& task;
+    bool previous = false;
+    explicit EvaluationStarts(T& t) : task(t) {
+      if constexpr (requires { { t.setEvaluation(true) } -> std::convertible_to<bool>; })
+        previous = task.setEvaluation(true);
+    }
+    ~EvaluationStarts() {
+      if constexpr (requires { { task.setEvaluation(true) } -> std::convertible_to<bool>; })
+        task.setEvaluation(previous);
+    }
+    EvaluationStarts(const EvaluationStarts&) = delete;
+    EvaluationStarts& operator=(const EvaluationStarts&) = delete;
+  } starts(task);
   GreedyView<Agent> view(agent);
   TrainOptions options;
   options.trials = Index(n);

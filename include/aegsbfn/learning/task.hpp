@@ -8,7 +8,13 @@
 //                  or by a limit (truncated: the last step still bootstraps).
 // Optional hooks, used when present:
 //   bool success() const     - did the trial that just ended succeed;
-//   std::string name() const - a short id for logs ("Pendulum-v1").
+//   std::string name() const - a short id for logs ("Pendulum-v1");
+//   bool setEvaluation(bool on) - greedy evaluation episodes follow (on) or
+//                  learning trials (off); returns the previous setting. For a
+//                  task whose learning trials start elsewhere than where its
+//                  controller is judged (drawn learning starts, a nominal
+//                  evaluation start); evaluateGreedy turns it on for its
+//                  episodes.
 //
 // HOAP-1 tasks, the classic control tasks and users' own tasks satisfy it;
 // MinimalTask below is the type to copy when writing one.
