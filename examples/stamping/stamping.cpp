@@ -152,6 +152,9 @@ struct StampingSetup {
     t.add("task.waist_x", &task.waistX, "pelvis forward of the ankles, m");
     t.add("task.foot_y", &task.footY, "|y| of each sole under the hips, m");
     t.add("task.reward_weight", &task.rewardWeight, "eq. 22 reading: r = -w |p(t) - p(0)|");
+    t.add("task.reward_reference", &task.rewardReference,
+          "what the running reward measures p against: start (p(0), the eq. 22 reading) or "
+          "template (the template's ideal lateral waist position at that instant; ours)");
     t.add("task.fall_reward", &task.fallReward, "reward of the fall step");
     t.add("task.max_roll", &task.maxRoll, "|trunk roll| above it is a fall, rad");
     t.add("task.max_pitch", &task.maxPitch, "|trunk pitch| above it is a fall, rad");

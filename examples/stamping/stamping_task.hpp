@@ -30,7 +30,10 @@
 // rate; joint encoders and the chest IMU (roll > 0 leans right).
 // Reward (a reading of eq. 22; docs/stamping.md):
 //   r(t) = -rewardWeight |p(t) - p(0)|  while running (rewardWeight 20),
-//   r(t) = fallReward (-20)             on the fall step.
+//   r(t) = fallReward (-20)             on the fall step;
+// with rewardReference "template" (ours) the running reward is
+// -rewardWeight |p(t) - p_ideal(t)|, p_ideal the template's lateral waist
+// position at that instant.
 // Fall (terminal): |trunk roll| > maxRoll or |trunk pitch| > maxPitch
 // (0.5 rad each), a body other than the feet touches the floor, or the
 // waist below minWaistHeight (0.15 m). Its direction: the larger of the two
@@ -189,6 +192,10 @@ struct StampingParams {
   double waistX = 0.01;
   double footY = 0.039;        ///< m, |y| of each sole under the hips
   double rewardWeight = 20.0;  ///< eq. 22 reading: r = -w |p - p(0)|
+  /// What the running reward measures p against: "start", p(0) (the eq. 22
+  /// reading), or "template", the template's ideal lateral waist position
+  /// at the step's instant (ours: a tracking reward, docs/stamping.md).
+  std::string rewardReference = "start";
   double fallReward = -20.0;
   double maxRoll = 0.5;          ///< rad
   double maxPitch = 0.5;         ///< rad
@@ -217,6 +224,8 @@ struct StampingParams {
     if (!(std::abs(waistX) < 0.05)) p.add("waist_x must be in (-0.05, 0.05) m, got ", waistX);
     if (!(footY > 0.0 && footY < 0.1)) p.add("foot_y must be in (0, 0.1) m, got ", footY);
     p.requireFinite("reward_weight", rewardWeight);
+    if (rewardReference != "start" && rewardReference != "template")
+      p.add("reward_reference must be start or template, got '", rewardReference, "'");
     p.requireFinite("fall_reward", fallReward);
     p.requirePositive("max_roll", maxRoll);
     p.requirePositive("max_pitch", maxPitch);
@@ -417,7 +426,7 @@ class StampingTask {
       tr.reward = params_.fallReward;
       tr.terminal = true;
     } else {
-      tr.reward = -params_.rewardWeight * std::abs(p_ - p0_);
+      tr.reward = -params_.rewardWeight * std::abs(p_ - (trackTemplate_ ? g.waistY : p0_));
       if (steps_ >= std::int64_t(gait_.size())) {
         tr.truncated = true;
         outcome_ = StampingOutcome::Stamped;
@@ -587,6 +596,7 @@ class StampingTask {
   ImuReading imu_;
   State state_ = State::Zero();
   double p_ = 0.0, p0_ = 0.0;
+  bool trackTemplate_ = params_.rewardReference == "template";
   std::int64_t steps_ = 0;
   StampingOutcome outcome_ = StampingOutcome::Running;
   FallDirection direction_ = FallDirection::None;

@@ -365,6 +365,33 @@ TEST_CASE(
   }
 }
 
+TEST_CASE(
+    "StampingTask: the template-tracking reward costs the scripted stamping next to nothing and "
+    "the hold baseline's fall more, and a reward_reference it does not know is refused",
+    "[stamping]") {
+  StampingParams p;
+  p.rewardReference = "template";
+  StampingTask scripted(p), hold(p);
+  scripted.setRecording(true);
+  hold.setRecording(true);
+  runTrial(scripted, [](const StampingTask& task) { return task.idealAction(); });
+  runTrial(hold, [](const StampingTask&) { return StampingTask::Action(0.0); });
+  REQUIRE(scripted.success());
+  REQUIRE_FALSE(hold.success());
+  const double s = discountedReturn(scripted, 1.0), h = discountedReturn(hold, 1.0);
+  INFO("scripted " << s << ", hold " << h);
+  CHECK(s > -1e-6);  // p follows p_ideal to rounding
+  CHECK(s <= 0.0);
+  CHECK(h < -100.0);  // 2.07 s with the waist 0-49 mm from p_ideal, then the fall
+  for (const double gamma : {0.9, 0.99})
+    CHECK(discountedReturn(scripted, gamma) > discountedReturn(hold, gamma));
+
+  StampingParams bad;
+  bad.rewardReference = "support";
+  CHECK_THROWS_WITH(StampingTask(bad),
+                    Catch::Contains("reward_reference must be start or template, got 'support'"));
+}
+
 TEST_CASE("StampingTask: a waist pushed far left falls to the left", "[stamping]") {
   StampingParams p;
   p.pMax = 0.06;
