@@ -403,6 +403,36 @@ TEST_CASE("StampingTask: a waist pushed far left falls to the left", "[stamping]
   CHECK(t.trialStats().ik.jointLimit > 0);  // ankle roll at its 18 deg limit
 }
 
+TEST_CASE("aegsbfn-stamping: the shipped presets load and run, with their keys in config.yaml",
+          "[stamping]") {
+  const fs::path presets = fs::path(__FILE__).parent_path() / "../../examples/stamping/presets";
+  REQUIRE(fs::is_directory(presets));
+  int n = 0;
+  for (const auto& entry : fs::directory_iterator(presets)) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++n;
+    INFO(entry.path().string());
+    const fs::path out = freshDir("preset-" + entry.path().stem().string());
+    CHECK(run("--trials 2 --eval 0 --config " + entry.path().string() + " --out " + out.string()) ==
+          0);
+    const YAML::Node preset = YAML::LoadFile(entry.path().string());
+    const YAML::Node resolved = YAML::LoadFile((out / "config.yaml").string());
+    for (const auto& section : preset)
+      for (const auto& key : section.second) {
+        const std::string s = section.first.as<std::string>(), k = key.first.as<std::string>();
+        INFO(s << "." << k);
+        REQUIRE(resolved[s][k]);
+        double v = 0.0;
+        if (YAML::convert<double>::decode(key.second, v))
+          CHECK(resolved[s][k].as<double>() == Approx(v));
+        else
+          CHECK(resolved[s][k].as<std::string>() == key.second.as<std::string>());
+      }
+    fs::remove_all(out);
+  }
+  CHECK(n >= 2);
+}
+
 TEST_CASE("aegsbfn-stamping: the baselines, a short run's outputs and bad input", "[stamping]") {
   const fs::path scripted = freshDir("scripted");
   REQUIRE(run("--policy scripted --out " + scripted.string()) == 0);
