@@ -350,6 +350,12 @@ class StandUpTask {
         robot_(readUrdf(params_.robotUrdf)),
         chair_(ChairSeat::fromModel(readUrdf(params_.chairUrdf))) {
     if (params_.seatHeight > 0.0) chair_.height = params_.seatHeight;
+    drawBase_ = params_;
+    drawBase_.seatHeight = chair_.height;
+    drawRanges_.jointAngle = params_.startDrawJointAngle;
+    drawRanges_.seatHeight = params_.startDrawSeatHeight;
+    drawRanges_.trunkPitch = params_.startDrawTrunkPitch;
+    drawRanges_.pushForce = 0.0;
     nominal_ = makePlant(params_);
     plant_ = nominal_.get();
     const Eigen::Vector3d startTargets = startTargetsOf(*plant_);
@@ -382,14 +388,7 @@ class StandUpTask {
   /// push) on which a fresh plant settles. Without drawn starts rng is unused.
   State reset(RandomStream& rng) {
     if (params_.drawsStarts() && !evaluation_) {
-      StandUpPerturbationParams ranges;
-      ranges.jointAngle = params_.startDrawJointAngle;
-      ranges.seatHeight = params_.startDrawSeatHeight;
-      ranges.trunkPitch = params_.startDrawTrunkPitch;
-      ranges.pushForce = 0.0;
-      Params base = params_;
-      base.seatHeight = chair_.height;
-      drawn_ = makePlant(perturbedStart(base, ranges, rng, lower_, upper_));
+      drawn_ = makePlant(perturbedStart(drawBase_, drawRanges_, rng, lower_, upper_));
       plant_ = drawn_.get();
     } else {
       plant_ = nominal_.get();
@@ -634,6 +633,10 @@ class StandUpTask {
   Params params_;
   RobotModel robot_;
   ChairSeat chair_;  ///< the chair file's seat at the params' seat height
+  /// What drawn starts are drawn around and within: the params with the
+  /// seat height read, and the start_draw_* ranges (no push).
+  Params drawBase_;
+  StandUpPerturbationParams drawRanges_;
   std::unique_ptr<SagittalHumanoid> nominal_;  ///< settled in the params' posture
   std::unique_ptr<SagittalHumanoid> drawn_;    ///< the last drawn start's (or null)
   SagittalHumanoid* plant_ = nullptr;          ///< the current trial's: nominal_ or drawn_
@@ -653,5 +656,7 @@ class StandUpTask {
 };
 
 static_assert(Task<StandUpTask>, "StandUpTask must satisfy the Task concept");
+static_assert(HasEvaluationStarts<StandUpTask>,
+              "evaluateGreedy must see StandUpTask::setEvaluation (drawn learning starts)");
 
 }  // namespace aegsbfn::examples

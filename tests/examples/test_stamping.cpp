@@ -19,6 +19,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "preset_test_support.hpp"
 #include "stamping/stamping_gait.hpp"
 #include "stamping/stamping_task.hpp"
 
@@ -339,6 +340,21 @@ double discountedReturn(const StampingTask& t, double gamma) {
   return g;
 }
 
+/// The scripted and the hold baseline of p, each run for one trial with
+/// its steps recorded: the scripted one stamps, the hold one falls
+/// (required).
+struct Baselines {
+  explicit Baselines(const StampingParams& p) : scripted(p), hold(p) {
+    scripted.setRecording(true);
+    hold.setRecording(true);
+    runTrial(scripted, [](const StampingTask& task) { return task.idealAction(); });
+    runTrial(hold, [](const StampingTask&) { return StampingTask::Action(0.0); });
+    REQUIRE(scripted.success());
+    REQUIRE_FALSE(hold.success());
+  }
+  StampingTask scripted, hold;
+};
+
 TEST_CASE(
     "StampingTask: the eq. 22 reading values the hold baseline's fall above the template's "
     "stamping, and the fall-only reward values the stamping above the fall",
@@ -346,13 +362,8 @@ TEST_CASE(
   for (const double weight : {20.0, 0.0}) {
     StampingParams p;
     p.rewardWeight = weight;
-    StampingTask scripted(p), hold(p);
-    scripted.setRecording(true);
-    hold.setRecording(true);
-    runTrial(scripted, [](const StampingTask& task) { return task.idealAction(); });
-    runTrial(hold, [](const StampingTask&) { return StampingTask::Action(0.0); });
-    REQUIRE(scripted.success());
-    REQUIRE_FALSE(hold.success());
+    Baselines b(p);
+    auto& [scripted, hold] = b;
     for (const double gamma : {0.9, 0.99, 1.0}) {
       INFO("reward_weight " << weight << ", gamma " << gamma << ": scripted "
                             << discountedReturn(scripted, gamma) << ", hold "
@@ -371,13 +382,8 @@ TEST_CASE(
     "[stamping]") {
   StampingParams p;
   p.rewardReference = "template";
-  StampingTask scripted(p), hold(p);
-  scripted.setRecording(true);
-  hold.setRecording(true);
-  runTrial(scripted, [](const StampingTask& task) { return task.idealAction(); });
-  runTrial(hold, [](const StampingTask&) { return StampingTask::Action(0.0); });
-  REQUIRE(scripted.success());
-  REQUIRE_FALSE(hold.success());
+  Baselines b(p);
+  auto& [scripted, hold] = b;
   const double s = discountedReturn(scripted, 1.0), h = discountedReturn(hold, 1.0);
   INFO("scripted " << s << ", hold " << h);
   CHECK(s > -1e-6);  // p follows p_ideal to rounding
@@ -415,19 +421,7 @@ TEST_CASE("aegsbfn-stamping: the shipped presets load and run, with their keys i
     const fs::path out = freshDir("preset-" + entry.path().stem().string());
     CHECK(run("--trials 2 --eval 0 --config " + entry.path().string() + " --out " + out.string()) ==
           0);
-    const YAML::Node preset = YAML::LoadFile(entry.path().string());
-    const YAML::Node resolved = YAML::LoadFile((out / "config.yaml").string());
-    for (const auto& section : preset)
-      for (const auto& key : section.second) {
-        const std::string s = section.first.as<std::string>(), k = key.first.as<std::string>();
-        INFO(s << "." << k);
-        REQUIRE(resolved[s][k]);
-        double v = 0.0;
-        if (YAML::convert<double>::decode(key.second, v))
-          CHECK(resolved[s][k].as<double>() == Approx(v));
-        else
-          CHECK(resolved[s][k].as<std::string>() == key.second.as<std::string>());
-      }
+    aegsbfn::test::checkPresetResolved(entry.path(), out / "config.yaml");
     fs::remove_all(out);
   }
   CHECK(n >= 2);

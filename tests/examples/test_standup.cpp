@@ -22,6 +22,7 @@
 
 #include "aegsbfn/learning/value_scaled_low_pass_noise.hpp"
 #include "common/learning_program.hpp"
+#include "preset_test_support.hpp"
 #include "standup/standup_task.hpp"
 
 namespace fs = std::filesystem;
@@ -56,6 +57,21 @@ int runLogged(const std::string& args, const fs::path& log, const fs::path& cwd 
                           " --eval-perturbed 0 >" + log.string() + " 2>&1";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+/// Runs aegsbfn-standup with `args` (seed, config) and `eval` (the --eval
+/// flag) for 4 trials into `whole`, and for 2 trials into `resumed`, then
+/// resumes `resumed` from its trial-2 checkpoint to trial 4; checkpoints
+/// every 2 trials; every run must exit 0.
+void runWholeAndResumed(const std::string& args, const std::string& eval, const fs::path& whole,
+                        const fs::path& resumed) {
+  const std::string common = " " + args + " " + eval + " --checkpoint-every 2 --out ";
+  REQUIRE(run("--trials 4" + common + whole.string()) == 0);
+  REQUIRE(run("--trials 2" + common + resumed.string()) == 0);
+  REQUIRE(run("--trials 4 --extend-trials " + eval + " --config " +
+              (resumed / "config.yaml").string() + " --resume " +
+              (resumed / "checkpoints/checkpoint-0000000002.aegc").string() + " --out " +
+              resumed.string()) == 0);
 }
 
 std::string fileText(const fs::path& file) {
@@ -746,25 +762,7 @@ TEST_CASE("aegsbfn-standup: the shipped presets load and run", "[standup][progra
     CHECK(run("--trials 2 --eval 0 --config " + entry.path().string() + " --out " + out.string()) ==
           0);
     // the run's resolved config holds every key the preset sets, with its value
-    const YAML::Node preset = YAML::LoadFile(entry.path().string());
-    const YAML::Node resolved = YAML::LoadFile((out / "config.yaml").string());
-    for (const auto& section : preset)
-      for (const auto& key : section.second) {
-        const std::string s = section.first.as<std::string>(), k = key.first.as<std::string>();
-        INFO(s << "." << k);
-        REQUIRE(resolved[s][k]);
-        if (key.second.IsSequence()) {
-          REQUIRE(resolved[s][k].size() == key.second.size());
-          for (std::size_t i = 0; i < key.second.size(); ++i)
-            CHECK(resolved[s][k][i].as<double>() == Approx(key.second[i].as<double>()));
-        } else {
-          double v = 0.0;
-          if (YAML::convert<double>::decode(key.second, v))
-            CHECK(resolved[s][k].as<double>() == Approx(v));
-          else
-            CHECK(resolved[s][k].as<std::string>() == key.second.as<std::string>());
-        }
-      }
+    aegsbfn::test::checkPresetResolved(entry.path(), out / "config.yaml");
     fs::remove_all(out);
   }
   CHECK(n >= 1);
@@ -818,13 +816,7 @@ TEST_CASE("aegsbfn-standup: a short run writes every output, --resume continues 
   fs::create_directories(cfg);
   std::ofstream(cfg / "scaled.yaml") << "noise:\n  v0: -6\n  v1: 0\n  min_scale: 0.1\n";
   const std::string scaled = " --config " + (cfg / "scaled.yaml").string();
-  REQUIRE(run("--trials 4 --seed 7 --eval 0 --checkpoint-every 2" + scaled + " --out " +
-              c.string()) == 0);
-  REQUIRE(run("--trials 2 --seed 7 --eval 0 --checkpoint-every 2" + scaled + " --out " +
-              d.string()) == 0);
-  REQUIRE(run("--trials 4 --extend-trials --eval 0 --config " + (d / "config.yaml").string() +
-              " --resume " + (d / "checkpoints/checkpoint-0000000002.aegc").string() + " --out " +
-              d.string()) == 0);
+  runWholeAndResumed("--seed 7" + scaled, "--eval 0", c, d);
   CHECK(rowsWithoutTime(d / "monitor.csv") == rowsWithoutTime(c / "monitor.csv"));
   CHECK(rowsWithoutTime(c / "monitor.csv") !=
         rowsWithoutTime(a / "monitor.csv"));  // the scaling acts
@@ -851,13 +843,7 @@ TEST_CASE(
       fs::path(__FILE__).parent_path() / "../../examples/standup/presets/drawn-starts.yaml";
   const fs::path a = freshDir("drawn-a"), b = freshDir("drawn-b"), fixed = freshDir("drawn-f");
   const std::string cfg = " --config " + preset.string();
-  REQUIRE(run("--trials 4 --seed 3 --eval 1 --checkpoint-every 2" + cfg + " --out " +
-              a.string()) == 0);
-  REQUIRE(run("--trials 2 --seed 3 --eval 1 --checkpoint-every 2" + cfg + " --out " +
-              b.string()) == 0);
-  REQUIRE(run("--trials 4 --extend-trials --eval 1 --config " + (b / "config.yaml").string() +
-              " --resume " + (b / "checkpoints/checkpoint-0000000002.aegc").string() + " --out " +
-              b.string()) == 0);
+  runWholeAndResumed("--seed 3" + cfg, "--eval 1", a, b);
   CHECK(rowsWithoutTime(b / "monitor.csv") == rowsWithoutTime(a / "monitor.csv"));
   CHECK(lines(b / "trials.csv") == lines(a / "trials.csv"));
   const YAML::Node sa = YAML::LoadFile((a / "summary.json").string());

@@ -110,6 +110,7 @@ struct TwoStartTask {
   bool evaluating = false;
   std::vector<bool> resets;
 };
+static_assert(HasEvaluationStarts<TwoStartTask>);
 
 }  // namespace
 

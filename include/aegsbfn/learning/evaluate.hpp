@@ -23,7 +23,6 @@
 #pragma once
 
 #include <cmath>
-#include <concepts>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -32,6 +31,7 @@
 
 #include "aegsbfn/core/types.hpp"
 #include "aegsbfn/learning/actor_critic.hpp"
+#include "aegsbfn/learning/task.hpp"
 #include "aegsbfn/learning/train.hpp"
 
 namespace aegsbfn {
@@ -114,12 +114,10 @@ EvalResult evaluateGreedy(Agent& agent, T& task, std::int64_t n, std::uint64_t s
     T& task;
     bool previous = false;
     explicit EvaluationStarts(T& t) : task(t) {
-      if constexpr (requires { { t.setEvaluation(true) } -> std::convertible_to<bool>; })
-        previous = task.setEvaluation(true);
+      if constexpr (HasEvaluationStarts<T>) previous = task.setEvaluation(true);
     }
     ~EvaluationStarts() {
-      if constexpr (requires { { task.setEvaluation(true) } -> std::convertible_to<bool>; })
-        task.setEvaluation(previous);
+      if constexpr (HasEvaluationStarts<T>) task.setEvaluation(previous);
     }
     EvaluationStarts(const EvaluationStarts&) = delete;
     EvaluationStarts& operator=(const EvaluationStarts&) = delete;

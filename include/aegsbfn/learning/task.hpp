@@ -62,6 +62,14 @@ concept Task = requires(T& task, RandomStream& rng, const typename T::Action& ac
   { task.step(action) } -> std::convertible_to<Transition<typename T::State>>;
 };
 
+/// A task with the optional evaluation switch (see the file comment):
+/// `setEvaluation(on)` selects the starts of greedy evaluation episodes (on)
+/// or of learning trials (off) and returns the previous setting.
+template <class T>
+concept HasEvaluationStarts = requires(T& task) {
+  { task.setEvaluation(true) } -> std::convertible_to<bool>;
+};
+
 /// A conforming task to copy: a point on a line that should reach x = 0.
 /// State (x, v) in m and m/s, action a force in N; reward -x^2; fails when
 /// |x| > 2 m; truncated after 200 steps of 0.05 s.
