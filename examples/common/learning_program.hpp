@@ -30,6 +30,10 @@
 //                         const TaskType&) const;           // summary counters so far,
 //     void restoreRunCounters(const std::map<std::string, std::uint64_t>&);  // kept in
 //                                                           // checkpoints, restored on resume
+//     using Variant = ...;  bool selectsVariant() const;    // a second build of the program
+//         // (another task type or dimension) that the config selects: when the parsed
+//         // config makes selectsVariant() true, the command line is parsed again with
+//         // Variant, a Setup declaring the same keys, and Variant runs
 //   };
 // and main() is `return runLearningProgram<Setup>(argc, argv);`.
 //
@@ -864,24 +868,6 @@ int runLearningProgram(int argc, char** argv, Setup setup = {}) {
     } catch (const CLI::ParseError& e) {
       return app.exit(e) == 0 ? 0 : 2;
     }
-    if (ckpt.resume && *ckpt.resume == "latest") {
-      if (!outDir || outDir->empty())
-        throw UsageError("--resume latest needs --out, the run folder whose checkpoints it reads");
-      const std::filesystem::path dir = std::filesystem::path(*outDir) / "checkpoints";
-      std::vector<std::string> rejected;
-      const auto found =
-          io::findLatestValidCheckpoint(dir, io::validateCheckpointContainer, &rejected);
-      if (!found) {
-        std::string why = "--resume latest: no numbered checkpoint in " + dir.string();
-        why += rejected.empty() ? "" : " validates:";
-        for (const std::string& r : rejected) why += "\n  " + r;
-        throw UsageError(why);
-      }
-      for (const std::string& r : rejected)
-        std::cerr << Setup::program << ": --resume latest: skipped " << r << "\n";
-      ckpt.resume = found->string();
-    }
-
     try {
       if (configPath) {
         table.load(*configPath);
@@ -912,6 +898,31 @@ int runLearningProgram(int argc, char** argv, Setup setup = {}) {
     if (growth) run.growth = *growth;
     if (run.growth != "ae" && run.growth != "a" && run.growth != "none")
       throw UsageError("run.growth must be ae, a or none, got " + run.growth);
+    // Dimensions are compile-time: a config that asks for another state or
+    // action space runs the Setup's variant, which parses the same input.
+    if constexpr (requires { typename Setup::Variant; }) {
+      static_assert(
+          !requires { typename Setup::Variant::Variant; },
+          "a Setup's Variant must not have a variant of its own");
+      if (setup.selectsVariant()) return runLearningProgram<typename Setup::Variant>(argc, argv);
+    }
+    if (ckpt.resume && *ckpt.resume == "latest") {
+      if (!outDir || outDir->empty())
+        throw UsageError("--resume latest needs --out, the run folder whose checkpoints it reads");
+      const std::filesystem::path dir = std::filesystem::path(*outDir) / "checkpoints";
+      std::vector<std::string> rejected;
+      const auto found =
+          io::findLatestValidCheckpoint(dir, io::validateCheckpointContainer, &rejected);
+      if (!found) {
+        std::string why = "--resume latest: no numbered checkpoint in " + dir.string();
+        why += rejected.empty() ? "" : " validates:";
+        for (const std::string& r : rejected) why += "\n  " + r;
+        throw UsageError(why);
+      }
+      for (const std::string& r : rejected)
+        std::cerr << Setup::program << ": --resume latest: skipped " << r << "\n";
+      ckpt.resume = found->string();
+    }
 
     if (run.growth == "ae")
       return detail::runWith<Setup, AeGsbfnGrowth, AeGsbfnGrowth>(setup, table, run, outDir,

@@ -58,7 +58,8 @@ std::string trialsHeader() {
   return h + ",ik_not_converged,ik_singular,ik_joint_limit,action_clips,p_clamps";
 }
 
-std::string trialRow(std::uint64_t trial, const StampingTask& t) {
+template <class Task>
+std::string trialRow(std::uint64_t trial, const Task& t) {
   const auto& s = t.trialStats();
   char buf[160];
   std::snprintf(buf, sizeof buf, "%llu,%s,%lld,%.2f,%s,%.6f,%.6f",
@@ -79,7 +80,8 @@ std::string trialRow(std::uint64_t trial, const StampingTask& t) {
   return row + buf;
 }
 
-void writeStepLog(const std::filesystem::path& file, const StampingTask& t) {
+template <class Task>
+void writeStepLog(const std::filesystem::path& file, const Task& t) {
   std::ofstream out(file, std::ios::trunc);
   out << "t,p,p_ideal,r_hip_roll,r_hip_roll_ideal,trunk_roll,idle_clearance,reward\n";
   char buf[200];
@@ -98,10 +100,22 @@ std::string numbered(const char* stem, std::uint64_t trial) {
   return buf;
 }
 
-struct StampingSetup {
-  using TaskType = StampingTask;
+template <class Task>
+struct BasicStampingSetup;
+
+/// The paper's 20-D state runs the 22-D build when task.observe_phase is set.
+template <class Task>
+struct StampingVariant {};
+template <>
+struct StampingVariant<StampingTask> {
+  using Variant = BasicStampingSetup<aegsbfn::examples::PhaseStampingTask>;
+};
+
+template <class Task>
+struct BasicStampingSetup : StampingVariant<Task> {
+  using TaskType = Task;
   using Noise = aegsbfn::LowPassNoise;
-  static constexpr int StateDim = 20;
+  static constexpr int StateDim = Task::kStateDim;
   static constexpr int ActionDim = 1;
   static constexpr const char* program = "aegsbfn-stamping";
   static constexpr const char* summary =
@@ -109,7 +123,7 @@ struct StampingSetup {
       "template and an actor-critic with AE-GSBFN networks learns the lateral waist motion that "
       "keeps the balance, the paper's second experiment (success: no fall in the 17.9 s trial).";
 
-  StampingTask::Params task;
+  typename Task::Params task{.observePhase = StateDim == 22};
   // sigma 0.3 (ours): with 1.0 seed 1 drifts to a policy that throws the waist
   // left and falls within 0.5 s (docs/stamping.md).
   Noise::Params noise{.sigma = 0.3, .tau = 0.1};
@@ -117,15 +131,18 @@ struct StampingSetup {
   std::string policy = "learn";
   AgentConfig agent = [] {
     AgentConfig c;  // gamma, alpha, beta, lambda, dt are the paper's (the library's defaults)
-    c.learner.actor.uMax = {StampingTask::Params{}.uMax};  // 2.5 mm per step (ours)
+    c.learner.actor.uMax = {aegsbfn::examples::StampingParams{}.uMax};  // 2.5 mm per step (ours)
     c.actorShape.clear();
     for (int k = 0; k < 10; ++k) c.actorShape.insert(c.actorShape.end(), {2.0, 1.1});
+    // The phase's sin and cos (ours): along the phase alone a unit's
+    // activation falls to a_min 0.2 s (a thirteenth of the gait cycle) away.
+    if (StateDim == 22) c.actorShape.insert(c.actorShape.end(), {4.0, 4.0});
     c.criticShape = c.actorShape;
     c.growth.allocation.aMin = 0.135;
     c.growth.tErase = 2.0;
-    c.gridLower.assign(20, -0.5);
-    c.gridUpper.assign(20, 0.5);
-    c.gridCounts.assign(20, 1.0);
+    c.gridLower.assign(StateDim, -0.5);
+    c.gridUpper.assign(StateDim, 0.5);
+    c.gridCounts.assign(StateDim, 1.0);
     return c;
   }();
   RunConfig run = [] {
@@ -156,6 +173,9 @@ struct StampingSetup {
           "what the running reward measures p against: start (p(0), the eq. 22 reading) or "
           "template (the template's ideal lateral waist position at that instant; ours)");
     t.add("task.fall_reward", &task.fallReward, "reward of the fall step");
+    t.add("task.observe_phase", &task.observePhase,
+          "add the template's gait phase to the state as its sin and cos (22-D; ours); the "
+          "actor and critic shapes then need 22 entries (the default gives the phase 4.0)");
     t.add("task.max_roll", &task.maxRoll, "|trunk roll| above it is a fall, rad");
     t.add("task.max_pitch", &task.maxPitch, "|trunk pitch| above it is a fall, rad");
     t.add("task.min_waist_height", &task.minWaistHeight, "waist below it is a fall, m");
@@ -170,6 +190,9 @@ struct StampingSetup {
     t.add("noise.sigma", &noise.sigma, "low-pass noise: stationary sd, pre-squash units");
     t.add("noise.tau", &noise.tau, "low-pass noise: filter time constant, s");
   }
+
+  /// The 20-D program runs the 22-D build when the config sets task.observe_phase.
+  [[nodiscard]] bool selectsVariant() const noexcept { return task.observePhase; }
 
   void addFlags(CLI::App& app) {
     app.add_option("--policy", policy,
@@ -190,7 +213,7 @@ struct StampingSetup {
   /// and its clip of u are the agent's (agent.dt, agent.u_max: one owner
   /// each; eq. 1 keeps every action within u_max, and the clip guards the
   /// task's input with the same value).
-  [[nodiscard]] StampingTask makeTask() {
+  [[nodiscard]] Task makeTask() {
     task.modelFile = aegsbfn::examples::resolvedModelPath(task.modelFile);
     task.gaitFile = aegsbfn::examples::resolvedModelPath(task.gaitFile);
     aegsbfn::examples::bindToAgent(agent, task.dt, task.uMax, "the largest change of p per step");
@@ -203,7 +226,7 @@ struct StampingSetup {
     (void)aegsbfn::examples::readModelFile(
         "task.gait_file", task.gaitFile,
         [&](const std::string& p) { return aegsbfn::examples::readStampingGait(p, task.dt); });
-    StampingTask t(task);
+    Task t(task);
     t.setRecording(true);
     return t;
   }
@@ -214,7 +237,7 @@ struct StampingSetup {
   }
 
   /// Writes one trial's outputs into `dir` and prints its outcome.
-  void reportSingle(const StampingTask& t, const std::filesystem::path& dir,
+  void reportSingle(const Task& t, const std::filesystem::path& dir,
                     const std::string& what) const {
     std::filesystem::create_directories(dir);
     {
@@ -247,7 +270,7 @@ struct StampingSetup {
   }
 
   template <class Agent>
-  std::optional<int> beforeTraining(Agent& a, StampingTask& t,
+  std::optional<int> beforeTraining(Agent& a, Task& t,
                                     const std::optional<std::filesystem::path>& out) {
     if (!replay && policy == "learn") {
       if (visualize) throw aegsbfn::examples::UsageError("--visualize needs --replay or --policy");
@@ -268,10 +291,10 @@ struct StampingSetup {
                                           " exclude each other");
     if (replay) aegsbfn::io::loadAgentCheckpoint(*replay, a);
     if (visualize) aegsbfn::examples::openVisualizerOrSay(t.plant(), program);
-    (void)aegsbfn::examples::runEpisode(t, run.seed, [&](const StampingTask::State& s) {
-      if (replay) return StampingTask::Action(a.greedyAction(s));
-      if (policy == "scripted") return StampingTask::Action(t.idealAction());
-      return StampingTask::Action(0.0);  // hold
+    (void)aegsbfn::examples::runEpisode(t, run.seed, [&](const typename Task::State& s) {
+      if (replay) return typename Task::Action(a.greedyAction(s));
+      if (policy == "scripted") return typename Task::Action(t.idealAction());
+      return typename Task::Action(0.0);  // hold
     });
     const std::string what = replay ? "replay of " + *replay + " (" +
                                           std::to_string(a.counters().trials) + " trials learned)"
@@ -281,7 +304,7 @@ struct StampingSetup {
   }
 
   template <class Agent>
-  void afterTrial(Agent& a, StampingTask& t, const aegsbfn::TrialStats& s,
+  void afterTrial(Agent& a, Task& t, const aegsbfn::TrialStats& s,
                   const std::optional<std::filesystem::path>& out) {
     (void)a;
     const std::uint64_t trial = s.trial + 1;
@@ -297,12 +320,11 @@ struct StampingSetup {
 
   /// The IK counts of the whole run: this invocation's task's plus those of
   /// the trials before a --resume (from the checkpoint's run counters).
-  [[nodiscard]] aegsbfn::examples::IkCounts runIkCounts(const StampingTask& t) const {
+  [[nodiscard]] aegsbfn::examples::IkCounts runIkCounts(const Task& t) const {
     aegsbfn::examples::IkCounts c = t.ikCounts();
     return c += ikBefore;
   }
-  void addRunCounters(std::vector<std::pair<std::string, std::uint64_t>>& c,
-                      const StampingTask& t) const {
+  void addRunCounters(std::vector<std::pair<std::string, std::uint64_t>>& c, const Task& t) const {
     const aegsbfn::examples::IkCounts ik = runIkCounts(t);
     for (const auto& [key, member] : aegsbfn::examples::kIkCountKeys)
       c.emplace_back(key, ik.*member);
@@ -312,7 +334,7 @@ struct StampingSetup {
   }
   aegsbfn::examples::IkCounts ikBefore;  ///< of the trials before a --resume
 
-  void addSummary(JsonObject& j, const StampingTask& t) const {
+  void addSummary(JsonObject& j, const Task& t) const {
     double last = std::nan("");
     if (!times.empty()) {
       const std::size_t n = std::min<std::size_t>(100, times.size());
@@ -331,5 +353,5 @@ struct StampingSetup {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return aegsbfn::examples::runLearningProgram<StampingSetup>(argc, argv);
+  return aegsbfn::examples::runLearningProgram<BasicStampingSetup<StampingTask>>(argc, argv);
 }

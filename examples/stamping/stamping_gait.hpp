@@ -254,4 +254,29 @@ inline void writeStampingGait(std::ostream& out, const std::vector<GaitSample>& 
   return rows;
 }
 
+/// The gait phase of every template row, rad (the task's optional phase
+/// observation): it advances by pi from one swing start (the first row of
+/// step k) to the next, so a right swing starts at a multiple of 2 pi, and
+/// runs on at the mean half cycle of the swings (the first, shorter one
+/// left out) before the first swing start and after the last. Throws
+/// std::invalid_argument for a template with fewer than three swings.
+[[nodiscard]] inline std::vector<double> gaitPhases(const std::vector<GaitSample>& rows) {
+  std::vector<double> starts;  // s, the first row of each step
+  for (const GaitSample& g : rows)
+    if (g.step == int(starts.size()) + 1) starts.push_back(g.t);
+  if (starts.size() < 3)
+    throwInvalidArgument("gaitPhases", "the template has ", starts.size(),
+                         " swings; the phase needs at least 3");
+  const double half = (starts.back() - starts[1]) / double(starts.size() - 2);
+  std::vector<double> phase(rows.size());
+  std::size_t k = 0;  // starts[k] <= t < starts[k + 1]
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const double t = rows[i].t;
+    while (k + 1 < starts.size() && t >= starts[k + 1]) ++k;
+    const double span = t < starts[0] || k + 1 == starts.size() ? half : starts[k + 1] - starts[k];
+    phase[i] = std::numbers::pi * (double(k) + (t - starts[k]) / span);
+  }
+  return phase;
+}
+
 }  // namespace aegsbfn::examples

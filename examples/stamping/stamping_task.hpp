@@ -28,6 +28,11 @@
 // right ankle roll, left ankle roll, trunk roll, right hip pitch, left hip
 // pitch, right knee, left knee, trunk pitch), each angle followed by its
 // rate; joint encoders and the chest IMU (roll > 0 leans right).
+// PhaseStampingTask (task.observe_phase, ours) adds the template's gait
+// phase phi at the current instant as sin(phi), cos(phi) (22-D; gaitPhases
+// in stamping_gait.hpp): the 20 measured values do not tell the instant
+// before a lift from the one after a step, where the template moves the
+// waist opposite ways.
 // Reward (a reading of eq. 22; docs/stamping.md):
 //   r(t) = -rewardWeight |p(t) - p(0)|  while running (rewardWeight 20),
 //   r(t) = fallReward (-20)             on the fall step;
@@ -197,6 +202,8 @@ struct StampingParams {
   /// at the step's instant (ours: a tracking reward, docs/stamping.md).
   std::string rewardReference = "start";
   double fallReward = -20.0;
+  /// Whether the state carries the gait phase (ours; PhaseStampingTask, 22-D).
+  bool observePhase = false;
   double maxRoll = 0.5;          ///< rad
   double maxPitch = 0.5;         ///< rad
   double minWaistHeight = 0.15;  ///< m
@@ -321,15 +328,20 @@ class StampingLegIk {
   double lower_[6]{}, upper_[6]{};
 };
 
-class StampingTask {
+/// The stamping task; ObservePhase: the state adds the gait phase (see the
+/// file comment). Use the names StampingTask and PhaseStampingTask.
+template <bool ObservePhase>
+class BasicStampingTask {
  public:
-  using State = Vector<double, 20>;
+  static constexpr int kStateDim = ObservePhase ? 22 : 20;
+  using State = Vector<double, kStateDim>;
   using Action = Vector<double, 1>;
   using Params = StampingParams;
 
-  explicit StampingTask(Params params = {})
+  explicit BasicStampingTask(Params params = {})
       : params_(validated(std::move(params))),
         gait_(readStampingGait(params_.gaitFile, params_.dt)),
+        phase_(ObservePhase ? gaitPhases(gait_) : std::vector<double>{}),
         legs_{StampingLegIk(LegSide::Right, params_.k0, params_.w0, params_.ikSingularW),
               StampingLegIk(LegSide::Left, params_.k0, params_.w0, params_.ikSingularW)} {
     const RobotModel model = readUrdf(params_.modelFile);
@@ -536,6 +548,10 @@ class StampingTask {
  private:
   static Params validated(Params p) {
     p.validate();
+    if (p.observePhase != ObservePhase)
+      throwInvalidArgument("StampingTask", "observe_phase is ", p.observePhase ? "true" : "false",
+                           " but this task's state is ", kStateDim,
+                           "-D (the phase needs PhaseStampingTask, 22-D)");
     return p;
   }
   static std::string legName(int side, int i) {
@@ -560,6 +576,11 @@ class StampingTask {
     }
     state_[18] = imu_.pitch;
     state_[19] = imu_.pitchRate;
+    if constexpr (ObservePhase) {
+      const double phi = phase_[std::min<std::size_t>(std::size_t(steps_), phase_.size() - 1)];
+      state_[20] = std::sin(phi);
+      state_[21] = std::cos(phi);
+    }
   }
 
   void restart() {
@@ -570,13 +591,13 @@ class StampingTask {
     for (int s = 0; s < 2; ++s) legs_[std::size_t(s)].setStart(startIk_[std::size_t(s)]);
     p_ = p0_ = 0.0;
     targets_ = startTargets_;
+    steps_ = 0;
     observe();
     if (recorder_) {
       recorder_->clear();
       recorder_->record(*plant_);
     }
     log_.clear();
-    steps_ = 0;
     outcome_ = StampingOutcome::Running;
     direction_ = FallDirection::None;
     failure_.clear();
@@ -584,6 +605,7 @@ class StampingTask {
 
   Params params_;
   std::vector<GaitSample> gait_;
+  std::vector<double> phase_;  ///< rad per template row (ObservePhase only)
   std::array<StampingLegIk, 2> legs_;
   std::array<Eigen::Vector3d, 2> startIk_;
   std::unique_ptr<HumanoidPlant> plant_;
@@ -605,6 +627,12 @@ class StampingTask {
   IkCounts ikTotal_;
 };
 
+/// The paper's task: the 20-D state of eq. 20.
+using StampingTask = BasicStampingTask<false>;
+/// The state adds the gait phase (task.observe_phase, ours): 22-D.
+using PhaseStampingTask = BasicStampingTask<true>;
+
 static_assert(Task<StampingTask>, "StampingTask must satisfy the Task concept");
+static_assert(Task<PhaseStampingTask>, "PhaseStampingTask must satisfy the Task concept");
 
 }  // namespace aegsbfn::examples

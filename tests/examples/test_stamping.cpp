@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -161,6 +162,32 @@ TEST_CASE("stamping gait: bad template files fail with the line and the reason",
   CHECK_THAT(message(writeFile("gait-empty", head)), Catch::Contains("no rows"));
 }
 
+TEST_CASE("stamping gait: the phase advances by pi from one swing start to the next",
+          "[stamping]") {
+  const auto g = readStampingGait(kGait);
+  const std::vector<double> phase = gaitPhases(g);
+  REQUIRE(phase.size() == g.size());
+  // Oracle: the swing starts of the decoded timeline, right foot first.
+  const double pi = std::numbers::pi;
+  const auto& sw = StampingGaitData::swings;
+  const double half = (sw[22] - sw[2]) / 10.0;  // mean of steps 2-11 (start to next start)
+  for (std::size_t k = 0; k < 12; ++k) {
+    const auto row = std::size_t(std::llround(sw[2 * k] / 0.01));
+    INFO("swing " << k + 1 << " at row " << row);
+    CHECK(phase[row] == Approx(pi * double(k)).margin(1e-9));
+  }
+  // Before the first swing the phase runs at the steady half cycle; rows
+  // between two starts share the step's rate; it never goes back.
+  CHECK(phase[0] == Approx(-pi * sw[0] / half));
+  const std::size_t mid = std::size_t(std::llround((sw[8] + sw[10]) / 2.0 / 0.01));
+  CHECK(phase[mid] == Approx(4.5 * pi).margin(pi * 0.01 / (sw[10] - sw[8])));
+  for (std::size_t k = 1; k < phase.size(); ++k) REQUIRE(phase[k] > phase[k - 1]);
+  CHECK(phase.back() == Approx(11.0 * pi + pi * (g.back().t - sw[22]) / half));
+
+  std::vector<GaitSample> two(g.begin(), g.begin() + std::ptrdiff_t(sw[4] / 0.01));  // 2 swings
+  CHECK_THROWS_WITH(gaitPhases(two), Catch::Contains("the template has 2 swings"));
+}
+
 TEST_CASE("stamping IK: round trips over the template's range, soles parallel to the ground",
           "[stamping]") {
   const auto g = readStampingGait(kGait);
@@ -253,6 +280,38 @@ TEST_CASE("StampingTask: start state, action clip and the reward of eq. 22", "[s
   CHECK(t.state()[0] < -0.05);
   CHECK(t.state()[2] < -0.05);  // left hip roll too
   CHECK(t.state()[4] > 0.05);   // right ankle roll = -hip roll
+}
+
+TEST_CASE(
+    "PhaseStampingTask: the state is eq. 20's with the gait phase's sin and cos, and the "
+    "task type must match task.observe_phase",
+    "[stamping]") {
+  StampingParams withPhase;
+  withPhase.observePhase = true;
+  StampingTask paper;
+  PhaseStampingTask phased(withPhase);
+  const std::vector<double> phase = gaitPhases(phased.gait());
+  RandomStream rng(1);
+  const auto check = [&](const StampingTask::State& s, const PhaseStampingTask::State& x) {
+    INFO("step " << phased.steps());
+    REQUIRE(x.head<20>() == s);  // the same plant, the same 20 values, bit for bit
+    CHECK(x[20] == std::sin(phase[std::size_t(phased.steps())]));
+    CHECK(x[21] == std::cos(phase[std::size_t(phased.steps())]));
+  };
+  check(paper.reset(rng), phased.reset(rng));
+  // The scripted sway through the first lift (row 135) and a step.
+  for (int k = 0; k < 300; ++k) {
+    const auto a = paper.step(paper.idealAction());
+    const auto b = phased.step(phased.idealAction());
+    REQUIRE(a.reward == b.reward);
+    check(a.next, b.next);
+  }
+  CHECK(phased.state()[20] == Approx(std::sin(phase[300])));
+
+  CHECK_THROWS_WITH(PhaseStampingTask(StampingParams{}),
+                    Catch::Contains("observe_phase is false but this task's state is 22-D"));
+  CHECK_THROWS_WITH(StampingTask(withPhase),
+                    Catch::Contains("observe_phase is true but this task's state is 20-D"));
 }
 
 TEST_CASE("StampingTask: a non-finite action ends the trial before it reaches the plant",
@@ -425,6 +484,66 @@ TEST_CASE("aegsbfn-stamping: the shipped presets load and run, with their keys i
     fs::remove_all(out);
   }
   CHECK(n >= 2);
+}
+
+TEST_CASE(
+    "aegsbfn-stamping: task.observe_phase runs the 22-D build, its resumed run repeats the "
+    "uninterrupted one, and a 20-entry shape is refused",
+    "[stamping]") {
+  const std::string preset =
+      (fs::path(__FILE__).parent_path() / "../../examples/stamping/presets/tracking-phase.yaml")
+          .string();
+  const fs::path whole = freshDir("phase-whole"), resumed = freshDir("phase-resumed"),
+                 log = freshDir("phase-log");
+  const std::string common = " --seed 3 --eval 0 --config " + preset;
+  REQUIRE(runLogged("--trials 4" + common + " --out " + whole.string(), log) == 0);
+  const YAML::Node config = YAML::LoadFile((whole / "config.yaml").string());
+  CHECK(config["task"]["observe_phase"].as<bool>());
+  const auto shape = config["agent"]["actor_shape"].as<std::vector<double>>();
+  REQUIRE(shape.size() == 22);
+  CHECK(shape[20] == 4.0);
+  CHECK(shape[21] == 4.0);
+  CHECK(config["agent"]["critic_shape"].as<std::vector<double>>() == shape);
+
+  // Resumed from its own folder (config.yaml read from there): the variant
+  // is chosen again and the rows are the uninterrupted run's.
+  REQUIRE(runLogged("--trials 2 --checkpoint-every 2" + common + " --out " + resumed.string(),
+                    log) == 0);
+  REQUIRE(runLogged("--trials 4 --extend-trials --eval 0 --resume latest --out " + resumed.string(),
+                    log) == 0);
+  const auto rows = [](const fs::path& file) {  // monitor.csv without the wall-clock column t
+    std::vector<std::string> out;
+    for (const std::string& l : lines(file)) {
+      if (l.empty() || l[0] == '#') continue;
+      auto c = cells(l);
+      c.erase(c.begin() + 2);
+      std::string kept;
+      for (const auto& x : c) kept += x + ",";
+      out.push_back(kept);
+    }
+    return out;
+  };
+  CHECK(rows(resumed / "monitor.csv").size() == 5);  // the header and 4 trials
+  CHECK(rows(resumed / "monitor.csv") == rows(whole / "monitor.csv"));
+  CHECK(lines(resumed / "trials.csv") == lines(whole / "trials.csv"));
+  // The 20-D program refuses the 22-D agent's checkpoint; with its config it replays.
+  const std::string ckpt = (resumed / "checkpoints/checkpoint-0000000004.aegc").string();
+  CHECK(runLogged("--replay " + ckpt + " --out " + (whole / "replay-20").string(), log) == 1);
+  const int replay = runLogged(
+      "--replay " + ckpt + " --config " + preset + " --out " + (whole / "replay").string(), log);
+  CHECK((replay == 0 || replay == 3));
+  CHECK(fs::exists(whole / "replay/steps-trial-00001.csv"));
+
+  std::ofstream(log.string() + ".yaml")
+      << "task:\n  observe_phase: true\nagent:\n  actor_shape: [2, 1.1, 2, 1.1, 2, 1.1, 2, "
+         "1.1, 2, 1.1, 2, 1.1, 2, 1.1, 2, 1.1, 2, 1.1, 2, 1.1]\n";
+  const fs::path none = freshDir("phase-none");
+  CHECK(runLogged("--trials 1 --config " + log.string() + ".yaml --out " + none.string(), log) ==
+        2);
+  CHECK_THAT(fileText(log), Catch::Contains("agent.actor_shape"));
+  CHECK_FALSE(fs::exists(none));
+  for (const fs::path& p : {whole, resumed, log, fs::path(log.string() + ".yaml")})
+    fs::remove_all(p);
 }
 
 TEST_CASE("aegsbfn-stamping: the baselines, a short run's outputs and bad input", "[stamping]") {
