@@ -30,6 +30,8 @@
 //                         const TaskType&) const;           // summary counters so far,
 //     void restoreRunCounters(const std::map<std::string, std::uint64_t>&);  // kept in
 //                                                           // checkpoints, restored on resume
+//     static constexpr EvalRanking evalRanking = ...;      // what ranks evaluations of the
+//                                                           // same success rate (the best one)
 //     using Variant = ...;  bool selectsVariant() const;    // a second build of the program
 //         // (another task type or dimension) that the config selects: when the parsed
 //         // config makes selectsVariant() true, the command line is parsed again with
@@ -56,9 +58,9 @@
 // --checkpoint-every trials and after the last trial; the newest 5 are kept).
 // With --eval-every N: evaluations.csv (a greedy evaluation, evaluate.hpp,
 // every N trials; kEvaluationsHeader) and checkpoints/checkpoint-best.aegc,
-// the agent of the best evaluation so far (betterEvaluation), beside the
-// numbered ones and never pruned. Evaluating reads the actor only, so the
-// learning rows are the same with or without it.
+// the agent of the best evaluation so far (betterEvaluation, by the Setup's
+// evalRanking), beside the numbered ones and never pruned. Evaluating reads
+// the actor only, so the learning rows are the same with or without it.
 // --resume FILE --out DIR continues the run in DIR from the checkpoint FILE
 // (parameters from DIR/config.yaml unless --config is given): a checkpoint
 // of another run, parameters other than the run's, or a --trials below the
@@ -307,12 +309,33 @@ struct CheckpointConfig {
 inline constexpr const char* kEvaluationsHeader =
     "timesteps,trial,mean_reward,std_reward,mean_ep_length,success_rate,episodes,best";
 
-/// The better of two evaluations: the higher success rate, then the higher
-/// mean return (Stable-Baselines3 keeps the best mean reward; a success rate
+/// What ranks two evaluations of the same success rate (a Setup may name
+/// one: `static constexpr EvalRanking evalRanking = ...;`).
+enum class EvalRanking {
+  Return,  ///< the higher mean return (the default)
+  /// The longer mean episode, then the higher mean return: for a task whose
+  /// episodes end early only on a failure and whose running reward is a
+  /// cost (the stamping's), where the higher return is the earlier fall.
+  Length,
+};
+
+/// One evaluation's figures for the ranking.
+struct EvalScore {
+  double rate = -1.0;  ///< success rate (NaN counts as 0)
+  double meanReturn = -std::numeric_limits<double>::infinity();
+  double meanLength = -1.0;  ///< control steps
+};
+
+/// The better of two evaluations: the higher success rate, then by
+/// `ranking` (Stable-Baselines3 keeps the best mean reward; a success rate
 /// first, because a task's success is what its controller is for).
-inline bool betterEvaluation(double rate, double meanReturn, double bestRate, double bestReturn) {
-  const double r = std::isnan(rate) ? 0.0 : rate;
-  return r > bestRate || (r == bestRate && meanReturn > bestReturn);
+inline bool betterEvaluation(const EvalScore& e, const EvalScore& best,
+                             EvalRanking ranking = EvalRanking::Return) {
+  const double r = std::isnan(e.rate) ? 0.0 : e.rate;
+  if (r != best.rate) return r > best.rate;
+  if (ranking == EvalRanking::Length && e.meanLength != best.meanLength)
+    return e.meanLength > best.meanLength;
+  return e.meanReturn > best.meanReturn;
 }
 
 /// Fraction of successes among the last n entries (NaN when empty).
@@ -584,8 +607,8 @@ struct SuccessTally {
 /// evaluations.csv (--eval-every; kEvaluationsHeader) and the best evaluation so far.
 struct EvaluationLog {
   std::string text = std::string(kEvaluationsHeader) + "\n";
-  double bestRate = -1.0;
-  double bestReturn = -std::numeric_limits<double>::infinity();
+  EvalRanking ranking = EvalRanking::Return;
+  EvalScore best;
   std::optional<std::uint64_t> bestTrial;
   std::int64_t count = 0;
 
@@ -602,8 +625,7 @@ struct EvaluationLog {
       text += line + "\n";
       ++count;
       if (f[7] == "1") {
-        bestRate = std::stod(f[5]);
-        bestReturn = std::stod(f[2]);
+        best = {std::stod(f[5]), std::stod(f[2]), std::stod(f[4])};
         bestTrial = std::stoull(f[1]);
       }
     }
@@ -612,18 +634,18 @@ struct EvaluationLog {
   /// Adds the evaluation after `trial` (`steps` learning steps); returns
   /// whether it is the best so far.
   bool add(const EvalResult& e, std::uint64_t steps, std::uint64_t trial) {
-    const bool best = betterEvaluation(e.successRate(), e.meanReturn, bestRate, bestReturn);
-    if (best) {
-      bestRate = e.successRate();
-      bestReturn = e.meanReturn;
+    const EvalScore score{e.successRate(), e.meanReturn, e.meanLength};
+    const bool better = betterEvaluation(score, best, ranking);
+    if (better) {
+      best = score;
       bestTrial = trial;
     }
     ++count;
     text += std::to_string(steps) + "," + std::to_string(trial) + "," +
             io::formatNumber(e.meanReturn) + "," + io::formatNumber(e.stdReturn) + "," +
             io::formatNumber(e.meanLength) + "," + io::formatNumber(e.successRate()) + "," +
-            std::to_string(e.episodes) + "," + (best ? "1" : "0") + "\n";
-    return best;
+            std::to_string(e.episodes) + "," + (better ? "1" : "0") + "\n";
+    return better;
   }
 };
 
@@ -669,7 +691,7 @@ JsonObject runSummary(Setup& setup, Agent& agent, typename Setup::TaskType& task
       .add("best_eval_trial", evaluations.bestTrial
                                   ? std::optional<unsigned long long>(*evaluations.bestTrial)
                                   : std::nullopt)
-      .add("best_eval_success_rate", evaluations.bestTrial ? evaluations.bestRate : std::nan(""))
+      .add("best_eval_success_rate", evaluations.bestTrial ? evaluations.best.rate : std::nan(""))
       .add("actor_units", static_cast<long long>(agent.actorNetwork().units()))
       .add("critic_units", static_cast<long long>(agent.criticNetwork().units()))
       .add("actor_allocations",
@@ -749,6 +771,7 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
   // --eval-every: evaluations.csv (rewritten whole after each evaluation; on
   // --resume cut back to the checkpoint's trial) and the best evaluation.
   EvaluationLog evaluations;
+  if constexpr (requires { Setup::evalRanking; }) evaluations.ranking = Setup::evalRanking;
   if (outDir && ckpt.evalEvery > 0 && ckpt.resume &&
       std::filesystem::exists(out / "evaluations.csv"))
     evaluations.keepRows(out / "evaluations.csv", done);

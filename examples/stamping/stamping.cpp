@@ -117,6 +117,10 @@ struct BasicStampingSetup : StampingVariant<Task> {
   using Noise = aegsbfn::LowPassNoise;
   static constexpr int StateDim = Task::kStateDim;
   static constexpr int ActionDim = 1;
+  // The best evaluation is the one that stamps longest: under either reward
+  // every running step costs, so a higher return can be an earlier fall.
+  static constexpr aegsbfn::examples::EvalRanking evalRanking =
+      aegsbfn::examples::EvalRanking::Length;
   static constexpr const char* program = "aegsbfn-stamping";
   static constexpr const char* summary =
       "HOAP-1 (3-D Simbody model) marks time: the feet move by inverse kinematics from a gait "

@@ -184,6 +184,30 @@ TEST_CASE("Maze (defaults): the goal is found on most seeds (A-GSBFN) and on sev
   CHECK(ae >= 4);
 }
 
+TEST_CASE(
+    "betterEvaluation: the success rate first, then the mean return, or the mean length first "
+    "with EvalRanking::Length",
+    "[programs]") {
+  const EvalScore none;  // no evaluation yet: any evaluation is better
+  const EvalScore shortFall{0.0, -50.0, 250.0}, longFall{0.0, -300.0, 900.0},
+      stamped{1.0, -400.0, 1790.0};
+  for (const EvalRanking r : {EvalRanking::Return, EvalRanking::Length}) {
+    CHECK(betterEvaluation(shortFall, none, r));
+    CHECK(betterEvaluation(EvalScore{std::nan(""), -1e9, 1.0}, none, r));  // NaN rate counts as 0
+    CHECK(betterEvaluation(stamped, longFall, r));  // the success rate comes first
+    CHECK_FALSE(betterEvaluation(longFall, stamped, r));
+    CHECK_FALSE(betterEvaluation(shortFall, shortFall, r));  // a tie keeps the earlier one
+  }
+  // Same rate: the default keeps the higher return (the earlier fall), the
+  // length ranking the longer episode; equal lengths fall back to the return.
+  CHECK(betterEvaluation(shortFall, longFall, EvalRanking::Return));
+  CHECK_FALSE(betterEvaluation(longFall, shortFall, EvalRanking::Return));
+  CHECK(betterEvaluation(longFall, shortFall, EvalRanking::Length));
+  CHECK_FALSE(betterEvaluation(shortFall, longFall, EvalRanking::Length));
+  CHECK(betterEvaluation(EvalScore{0.0, -40.0, 250.0}, shortFall, EvalRanking::Length));
+  CHECK_FALSE(betterEvaluation(EvalScore{0.0, -60.0, 250.0}, shortFall, EvalRanking::Length));
+}
+
 TEST_CASE("ParameterTable: unknown keys and bad values name the key, file and line",
           "[programs][config]") {
   double gamma = 0.9;

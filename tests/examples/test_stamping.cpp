@@ -546,6 +546,48 @@ TEST_CASE(
     fs::remove_all(p);
 }
 
+TEST_CASE(
+    "aegsbfn-stamping: the best evaluation is the one that stamps longest, not the one with the "
+    "higher return",
+    "[stamping]") {
+  const fs::path out = freshDir("best"), log = freshDir("best-log");
+  REQUIRE(runLogged("--trials 8 --seed 3 --eval 1 --eval-every 1 --out " + out.string(), log) == 0);
+  // Oracle: replay evaluations.csv, keeping a row only when it is strictly
+  // longer (same success rate 0: no trial of 8 stamps), or as long with a higher return.
+  const auto rows = lines(out / "evaluations.csv");
+  REQUIRE(rows.size() == 1 + 8);
+  double bestLength = -1.0, bestReturn = -1e300;
+  std::string bestTrial;
+  bool returnWouldDiffer = false;
+  double maxReturn = -1e300;
+  std::string maxReturnTrial;
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    const auto c = cells(rows[k]);
+    REQUIRE(c.size() == 8);
+    REQUIRE(c[5] == "0");
+    const double ret = std::stod(c[2]), length = std::stod(c[4]);
+    const bool better = length > bestLength || (length == bestLength && ret > bestReturn);
+    INFO(rows[k]);
+    CHECK(c[7] == (better ? "1" : "0"));
+    if (better) {
+      bestLength = length;
+      bestReturn = ret;
+      bestTrial = c[1];
+    }
+    if (ret > maxReturn) {
+      maxReturn = ret;
+      maxReturnTrial = c[1];
+    }
+  }
+  returnWouldDiffer = maxReturnTrial != bestTrial;
+  CHECK(returnWouldDiffer);  // the seed is one where the two rankings disagree
+  const YAML::Node summary = YAML::LoadFile((out / "summary.json").string());
+  CHECK(summary["best_eval_trial"].as<std::string>() == bestTrial);
+  CHECK(fs::exists(out / "checkpoints/checkpoint-best.aegc"));
+  fs::remove_all(out);
+  fs::remove_all(log);
+}
+
 TEST_CASE("aegsbfn-stamping: the baselines, a short run's outputs and bad input", "[stamping]") {
   const fs::path scripted = freshDir("scripted");
   REQUIRE(run("--policy scripted --out " + scripted.string()) == 0);
