@@ -558,7 +558,6 @@ TEST_CASE(
   REQUIRE(rows.size() == 1 + 8);
   double bestLength = -1.0, bestReturn = -1e300;
   std::string bestTrial;
-  bool returnWouldDiffer = false;
   double maxReturn = -1e300;
   std::string maxReturnTrial;
   for (std::size_t k = 1; k < rows.size(); ++k) {
@@ -579,8 +578,7 @@ TEST_CASE(
       maxReturnTrial = c[1];
     }
   }
-  returnWouldDiffer = maxReturnTrial != bestTrial;
-  CHECK(returnWouldDiffer);  // the seed is one where the two rankings disagree
+  CHECK(maxReturnTrial != bestTrial);  // the seed is one where the two rankings disagree
   const YAML::Node summary = YAML::LoadFile((out / "summary.json").string());
   CHECK(summary["best_eval_trial"].as<std::string>() == bestTrial);
   CHECK(fs::exists(out / "checkpoints/checkpoint-best.aegc"));
