@@ -75,6 +75,12 @@ struct MethodSummary {
   /// keeps its balance, out of finalGreedyRuns runs that report one.
   std::size_t finalGreedyStands = 0;
   std::size_t finalGreedyRuns = 0;
+  /// Runs whose best greedy evaluation during learning (summary.json
+  /// best_eval_success_rate, --eval-every) succeeded in every episode, out of
+  /// bestGreedyRuns runs that report one: the controller kept as
+  /// checkpoint-best.aegc.
+  std::size_t bestGreedySucceeds = 0;
+  std::size_t bestGreedyRuns = 0;
   /// Success rate of the perturbed-start evaluation per run (summary.json
   /// perturbed_eval_*), over the runs that report one; and how many of them
   /// reach 90 %.
@@ -131,6 +137,10 @@ namespace detail {
       if (r->evalEpisodes && *r->evalEpisodes > 0 && r->evalSuccesses) {
         ++s.finalGreedyRuns;
         s.finalGreedyStands += *r->evalSuccesses == *r->evalEpisodes;
+      }
+      if (r->bestEvalSuccessRate) {
+        ++s.bestGreedyRuns;
+        s.bestGreedySucceeds += *r->bestEvalSuccessRate == 1.0;
       }
       if (r->perturbedEpisodes && *r->perturbedEpisodes > 0 && r->perturbedSuccesses) {
         perturbed.push_back(double(*r->perturbedSuccesses) / double(*r->perturbedEpisodes));
@@ -298,12 +308,13 @@ namespace detail {
     o << "      \"actor_units_last\": " << jsonMeanSd(s.actorUnits) << ",\n";
     o << "      \"critic_units_last\": " << jsonMeanSd(s.criticUnits) << ",\n";
     o << "      \"success_rate_last_100\": " << jsonMeanSd(s.successRateLast100) << ",\n";
-    o << "      \"runs_success_rate_last_100_at_least_half\": " << s.lastWindowAtLeastHalf
-      << ",\n";
+    o << "      \"runs_success_rate_last_100_at_least_half\": " << s.lastWindowAtLeastHalf << ",\n";
     o << "      \"length_last_100\": " << jsonMeanSd(s.lengthLast100) << ",\n";
     o << "      \"eval_mean_return\": " << jsonMeanSd(s.evalMeanReturn) << ",\n";
     o << "      \"final_greedy\": {\"stands\": " << s.finalGreedyStands
       << ", \"runs\": " << s.finalGreedyRuns << "},\n";
+    o << "      \"best_greedy\": {\"succeeds\": " << s.bestGreedySucceeds
+      << ", \"runs\": " << s.bestGreedyRuns << "},\n";
     o << "      \"perturbed_success_rate\": " << jsonMeanSd(s.perturbedSuccessRate)
       << ", \"perturbed_at_least_90\": " << s.perturbedAtLeast90 << "\n";
     o << "    }";
@@ -359,10 +370,12 @@ namespace detail {
                                               : fixed(s.firstSuccessMedianAll, 1))
       << "; successful trials per run " << fixedMeanSd(s.successes, 2) << "; "
       << s.lastWindowAtLeastHalf << " runs succeed in at least half of their last 100 trials"
-      << "; trial length over the last 100 trials " << fixedMeanSd(s.lengthLast100, 1)
-      << " steps"
+      << "; trial length over the last 100 trials " << fixedMeanSd(s.lengthLast100, 1) << " steps"
       << "; final greedy controller succeeds on " << s.finalGreedyStands << " of "
       << s.finalGreedyRuns << " runs that evaluated it";
+    if (s.bestGreedyRuns > 0)
+      o << "; best greedy controller during learning (checkpoint-best) succeeds on "
+        << s.bestGreedySucceeds << " of " << s.bestGreedyRuns << " runs with --eval-every";
     if (s.perturbedSuccessRate.n > 0)
       o << "; perturbed starts stood " << fixedMeanSd(s.perturbedSuccessRate, 3) << " ("
         << s.perturbedSuccessRate.n << " runs, " << s.perturbedAtLeast90 << " at >= 0.9)";

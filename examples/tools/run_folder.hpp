@@ -49,6 +49,9 @@ struct RunFolder {
   std::optional<double> evalMeanReturn;
   std::optional<long> evalEpisodes, evalSuccesses;            ///< the final greedy evaluation's
   std::optional<long> perturbedEpisodes, perturbedSuccesses;  ///< perturbed-start evaluation's
+  /// best_eval_success_rate: the success rate of the best greedy evaluation
+  /// during learning (--eval-every; absent or null without one).
+  std::optional<double> bestEvalSuccessRate;
   std::vector<std::filesystem::path> trajectories;  ///< trajectory*.csv, replay*.csv, sorted
 
   /// First trial with success == 1, from monitor.csv.
@@ -176,6 +179,8 @@ namespace detail {
     }
     if (const JsonValue* v = s.find("eval_mean_return"); v && v->isNumber())
       run.evalMeanReturn = v->number();
+    if (const JsonValue* v = s.find("best_eval_success_rate"); v && v->isNumber())
+      run.bestEvalSuccessRate = v->number();
     for (const auto& [key, field] :
          {std::pair{"eval_episodes", &run.evalEpisodes},
           std::pair{"eval_successes", &run.evalSuccesses},

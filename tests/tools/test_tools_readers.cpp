@@ -307,6 +307,8 @@ TEST_CASE("Aggregate: final greedy controllers that stand and the perturbed-star
   //   seed 3: no evaluation (eval_episodes 0), no perturbed keys
   // so 2 of the 3 evaluated runs stand, the perturbed rate is
   // 0.95, 0.20, 0.90: mean 0.6833, sd 0.4193 (n - 1), and 2 runs reach 0.9.
+  // best_eval_success_rate (--eval-every): seed 0 1, seed 1 0.5, seed 2
+  // null (no evaluation during learning), seed 3 absent: 1 of 2 succeeds.
   ScratchDir dir("aggregate-greedy");
   const struct {
     int seed, episodes, successes, perturbedSuccesses;
@@ -324,6 +326,8 @@ TEST_CASE("Aggregate: final greedy controllers that stand and the perturbed-star
     if (r.perturbedSuccesses >= 0)
       summary += ", \"perturbed_eval_episodes\": 20, \"perturbed_eval_successes\": " +
                  std::to_string(r.perturbedSuccesses);
+    const char* best[] = {"1", "0.5", "null"};
+    if (r.seed < 3) summary += std::string(", \"best_eval_success_rate\": ") + best[r.seed];
     writeFile(folder / "summary.json", summary + "}\n");
   }
   const auto summary = summarizeMethods(findRunFolders(dir.path()));
@@ -332,17 +336,21 @@ TEST_CASE("Aggregate: final greedy controllers that stand and the perturbed-star
   CHECK(s.runs == 4);
   CHECK(s.finalGreedyRuns == 3);
   CHECK(s.finalGreedyStands == 2);
+  CHECK(s.bestGreedyRuns == 2);
+  CHECK(s.bestGreedySucceeds == 1);
   CHECK(s.perturbedSuccessRate.n == 3);
   CHECK(s.perturbedSuccessRate.mean == Approx((0.95 + 0.20 + 0.90) / 3.0));
   CHECK(s.perturbedSuccessRate.sd == Approx(0.41932485418030));
   CHECK(s.perturbedAtLeast90 == 2);
   CHECK(s.successRateLast100.mean == Approx(2.0 / 3.0));  // the learning trials: 2 of 3
-  CHECK(s.lastWindowAtLeastHalf == 4);                     // 2 of 3 in every run
+  CHECK(s.lastWindowAtLeastHalf == 4);                    // 2 of 3 in every run
   CHECK(s.lengthLast100.mean == Approx(10.0));
 
   const JsonValue j = JsonValue::parse(summaryJson(summary), "aggregate.json");
   const JsonValue& m = j.find("methods")->array()[0];
   CHECK(m.find("final_greedy")->find("stands")->number() == 2);
+  CHECK(m.find("best_greedy")->find("succeeds")->number() == 1);
+  CHECK(m.find("best_greedy")->find("runs")->number() == 2);
   CHECK(m.find("final_greedy")->find("runs")->number() == 3);
   CHECK(m.find("perturbed_success_rate")->find("mean")->number() == Approx(0.683333333));
   CHECK(m.find("perturbed_at_least_90")->number() == 2);
@@ -352,5 +360,7 @@ TEST_CASE("Aggregate: final greedy controllers that stand and the perturbed-star
              Contains("final greedy controller succeeds on 2 of 3 runs that evaluated it") &&
                  Contains("4 runs succeed in at least half of their last 100 trials") &&
                  Contains("trial length over the last 100 trials 10.0 +- 0.0 steps") &&
-                 Contains("perturbed starts stood 0.683 +- 0.419 (3 runs, 2 at >= 0.9)"));
+                 Contains("perturbed starts stood 0.683 +- 0.419 (3 runs, 2 at >= 0.9)") &&
+                 Contains("best greedy controller during learning (checkpoint-best) succeeds "
+                          "on 1 of 2 runs with --eval-every"));
 }
