@@ -33,6 +33,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "aegsbfn/io/agent_checkpoint.hpp"
@@ -117,6 +118,7 @@ struct BasicStampingSetup : StampingVariant<Task> {
   using Noise = aegsbfn::LowPassNoise;
   static constexpr int StateDim = Task::kStateDim;
   static constexpr int ActionDim = 1;
+  static constexpr bool kObservesPhase = std::is_same_v<Task, aegsbfn::examples::PhaseStampingTask>;
   // The best evaluation is the one that stamps longest: under either reward
   // every running step costs, so a higher return can be an earlier fall.
   static constexpr aegsbfn::examples::EvalRanking evalRanking =
@@ -127,7 +129,7 @@ struct BasicStampingSetup : StampingVariant<Task> {
       "template and an actor-critic with AE-GSBFN networks learns the lateral waist motion that "
       "keeps the balance, the paper's second experiment (success: no fall in the 17.9 s trial).";
 
-  typename Task::Params task{.observePhase = StateDim == 22};
+  typename Task::Params task{.observePhase = kObservesPhase};
   // sigma 0.3 (ours): with 1.0 seed 1 drifts to a policy that throws the waist
   // left and falls within 0.5 s (docs/stamping.md).
   Noise::Params noise{.sigma = 0.3, .tau = 0.1};
@@ -140,7 +142,7 @@ struct BasicStampingSetup : StampingVariant<Task> {
     for (int k = 0; k < 10; ++k) c.actorShape.insert(c.actorShape.end(), {2.0, 1.1});
     // The phase's sin and cos (ours): along the phase alone a unit's
     // activation falls to a_min 0.2 s (a thirteenth of the gait cycle) away.
-    if (StateDim == 22) c.actorShape.insert(c.actorShape.end(), {4.0, 4.0});
+    if (kObservesPhase) c.actorShape.insert(c.actorShape.end(), {4.0, 4.0});
     c.criticShape = c.actorShape;
     c.growth.allocation.aMin = 0.135;
     c.growth.tErase = 2.0;
