@@ -341,7 +341,7 @@ class BasicStampingTask {
   explicit BasicStampingTask(Params params = {})
       : params_(validated(std::move(params))),
         gait_(readStampingGait(params_.gaitFile, params_.dt)),
-        phase_(ObservePhase ? gaitPhases(gait_) : std::vector<double>{}),
+        phase_(ObservePhase ? phaseObservations(gait_) : std::vector<std::array<double, 2>>{}),
         legs_{StampingLegIk(LegSide::Right, params_.k0, params_.w0, params_.ikSingularW),
               StampingLegIk(LegSide::Left, params_.k0, params_.w0, params_.ikSingularW)} {
     const RobotModel model = readUrdf(params_.modelFile);
@@ -554,6 +554,12 @@ class BasicStampingTask {
                            "-D (the phase needs PhaseStampingTask, 22-D)");
     return p;
   }
+  /// sin and cos of the gait phase per template row, computed once.
+  static std::vector<std::array<double, 2>> phaseObservations(const std::vector<GaitSample>& g) {
+    std::vector<std::array<double, 2>> out;
+    for (const double phi : gaitPhases(g)) out.push_back({std::sin(phi), std::cos(phi)});
+    return out;
+  }
   static std::string legName(int side, int i) {
     return std::string(side == 0 ? "r_" : "l_") + std::string(hoap1LegJointNames[i]);
   }
@@ -577,9 +583,9 @@ class BasicStampingTask {
     state_[18] = imu_.pitch;
     state_[19] = imu_.pitchRate;
     if constexpr (ObservePhase) {
-      const double phi = phase_[std::min<std::size_t>(std::size_t(steps_), phase_.size() - 1)];
-      state_[20] = std::sin(phi);
-      state_[21] = std::cos(phi);
+      const auto& sc = phase_[std::min<std::size_t>(std::size_t(steps_), phase_.size() - 1)];
+      state_[20] = sc[0];
+      state_[21] = sc[1];
     }
   }
 
@@ -605,7 +611,7 @@ class BasicStampingTask {
 
   Params params_;
   std::vector<GaitSample> gait_;
-  std::vector<double> phase_;  ///< rad per template row (ObservePhase only)
+  std::vector<std::array<double, 2>> phase_;  ///< sin, cos of the phase per row (ObservePhase only)
   std::array<StampingLegIk, 2> legs_;
   std::array<Eigen::Vector3d, 2> startIk_;
   std::unique_ptr<HumanoidPlant> plant_;

@@ -76,6 +76,21 @@ std::vector<std::string> cells(const std::string& line) {
   return out;
 }
 
+/// The rows of a monitor.csv (its header included, the '#' line not)
+/// without the wall-clock column t, for comparing two runs.
+std::vector<std::string> monitorRowsWithoutTime(const fs::path& file) {
+  std::vector<std::string> out;
+  for (const std::string& l : lines(file)) {
+    if (l.empty() || l[0] == '#') continue;
+    auto c = cells(l);
+    c.erase(c.begin() + 2);
+    std::string kept;
+    for (const auto& x : c) kept += x + ",";
+    out.push_back(kept);
+  }
+  return out;
+}
+
 fs::path writeFile(const std::string& name, const std::string& text) {
   const fs::path p = fs::temp_directory_path() / (name + "-" + std::to_string(::getpid()) + ".csv");
   std::ofstream(p) << text;
@@ -511,20 +526,9 @@ TEST_CASE(
                     log) == 0);
   REQUIRE(runLogged("--trials 4 --extend-trials --eval 0 --resume latest --out " + resumed.string(),
                     log) == 0);
-  const auto rows = [](const fs::path& file) {  // monitor.csv without the wall-clock column t
-    std::vector<std::string> out;
-    for (const std::string& l : lines(file)) {
-      if (l.empty() || l[0] == '#') continue;
-      auto c = cells(l);
-      c.erase(c.begin() + 2);
-      std::string kept;
-      for (const auto& x : c) kept += x + ",";
-      out.push_back(kept);
-    }
-    return out;
-  };
-  CHECK(rows(resumed / "monitor.csv").size() == 5);  // the header and 4 trials
-  CHECK(rows(resumed / "monitor.csv") == rows(whole / "monitor.csv"));
+  CHECK(monitorRowsWithoutTime(resumed / "monitor.csv").size() == 5);  // the header and 4 trials
+  CHECK(monitorRowsWithoutTime(resumed / "monitor.csv") ==
+        monitorRowsWithoutTime(whole / "monitor.csv"));
   CHECK(lines(resumed / "trials.csv") == lines(whole / "trials.csv"));
   // The 20-D program refuses the 22-D agent's checkpoint; with its config it replays.
   const std::string ckpt = (resumed / "checkpoints/checkpoint-0000000004.aegc").string();
@@ -652,19 +656,7 @@ TEST_CASE(
       config("copy.yaml", (models / "robot.urdf").string(), (models / "gait.csv").string());
   REQUIRE(runLogged("--trials 1 --seed 2 --eval 0 --out " + a.string(), log) == 0);
   REQUIRE(runLogged("--trials 1 --seed 2 --eval 0" + copy + " --out " + b.string(), log) == 0);
-  auto rows = [](const fs::path& file) {  // monitor.csv without the wall-clock column t
-    std::vector<std::string> out;
-    for (const std::string& l : lines(file)) {
-      if (l.empty() || l[0] == '#') continue;
-      auto c = cells(l);
-      c.erase(c.begin() + 2);
-      std::string kept;
-      for (const auto& x : c) kept += x + ",";
-      out.push_back(kept);
-    }
-    return out;
-  };
-  CHECK(rows(b / "monitor.csv") == rows(a / "monitor.csv"));
+  CHECK(monitorRowsWithoutTime(b / "monitor.csv") == monitorRowsWithoutTime(a / "monitor.csv"));
   CHECK(lines(b / "trials.csv") == lines(a / "trials.csv"));
   const std::string ida = fileText(a / "run-identity.txt"), idb = fileText(b / "run-identity.txt");
   CHECK_THAT(ida, Catch::Contains("model_file[0] = " + (shipped / "hoap1.urdf").string()));
