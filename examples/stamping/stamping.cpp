@@ -37,10 +37,11 @@
 #include <vector>
 
 #include "aegsbfn/io/agent_checkpoint.hpp"
-#include "aegsbfn/learning/low_pass_noise.hpp"
+#include "aegsbfn/learning/value_scaled_low_pass_noise.hpp"
 #include "common/episode.hpp"
 #include "common/learning_program.hpp"
 #include "common/model_files.hpp"
+#include "common/settling_run.hpp"
 #include "common/trials_csv.hpp"
 #include "stamping/stamping_task.hpp"
 
@@ -115,7 +116,10 @@ struct StampingVariant<StampingTask> {
 template <class Task>
 struct BasicStampingSetup : StampingVariant<Task> {
   using TaskType = Task;
-  using Noise = aegsbfn::LowPassNoise;
+  // Low-pass noise, unscaled by the value (noise.v1 <= noise.v0): the draws
+  // and the checkpoint record are LowPassNoise's; the type adds the trial
+  // scale that the success settling sets.
+  using Noise = aegsbfn::ValueScaledLowPassNoise;
   static constexpr int StateDim = Task::kStateDim;
   static constexpr int ActionDim = 1;
   static constexpr bool kObservesPhase = std::is_same_v<Task, aegsbfn::examples::PhaseStampingTask>;
@@ -132,7 +136,11 @@ struct BasicStampingSetup : StampingVariant<Task> {
   typename Task::Params task{.observePhase = kObservesPhase};
   // sigma 0.3 (ours): with 1.0 seed 1 drifts to a policy that throws the waist
   // left and falls within 0.5 s (docs/stamping.md).
-  Noise::Params noise{.sigma = 0.3, .tau = 0.1};
+  Noise::Params noise{.lowPass = {.sigma = 0.3, .tau = 0.1}};
+  /// Exploration that settles as the controller stamps (common/settling_run.hpp;
+  /// ours): off by default (floor 1), the paper's learner.
+  aegsbfn::examples::SettlingConfig settling;
+  aegsbfn::examples::SettlingRun settlingRun;
   std::int64_t logEvery = 100;
   std::string policy = "learn";
   AgentConfig agent = [] {
@@ -193,9 +201,13 @@ struct BasicStampingSetup : StampingVariant<Task> {
     t.add("task.leg_kd", &task.legKd, "servo damping of the 12 leg joints, N m s/rad");
     t.add("task.log_every", &logEvery,
           "write the step log and trajectory of every Nth trial (0: none; first and last always)");
-    t.add("noise.sigma", &noise.sigma, "low-pass noise: stationary sd, pre-squash units");
-    t.add("noise.tau", &noise.tau, "low-pass noise: filter time constant, s");
+    t.add("noise.sigma", &noise.lowPass.sigma, "low-pass noise: stationary sd, pre-squash units");
+    t.add("noise.tau", &noise.lowPass.tau, "low-pass noise: filter time constant, s");
+    settling.declare(t);
   }
+
+  /// Validates the settling parameters (makeAgent validates the noise's).
+  void checkNoise() const { settling.validate(); }
 
   /// The 20-D program runs the 22-D build when the config sets task.observe_phase.
   [[nodiscard]] bool selectsVariant() const noexcept { return task.observePhase; }
@@ -290,6 +302,7 @@ struct BasicStampingSetup : StampingVariant<Task> {
           times.push_back(std::stod(cell[3]));
         }
       }
+      settlingRun.begin(settling, a, out);
       return std::nullopt;
     }
     if (replay && policy != "learn")
@@ -312,16 +325,17 @@ struct BasicStampingSetup : StampingVariant<Task> {
   template <class Agent>
   void afterTrial(Agent& a, Task& t, const aegsbfn::TrialStats& s,
                   const std::optional<std::filesystem::path>& out) {
-    (void)a;
     const std::uint64_t trial = s.trial + 1;
     times.push_back(double(t.steps()) * task.dt);
-    if (!out) return;
-    if (trialsCsv) trialsCsv->append(trialRow(trial, t));
-    const bool every = logEvery > 0 && trial % std::uint64_t(logEvery) == 0;
-    if (every || trial == 1 || std::int64_t(trial) == run.trials) {
-      writeStepLog(*out / numbered("steps", trial), t);
-      t.recording()->writeCsv((*out / numbered("trajectory", trial)).string());
+    if (out) {
+      if (trialsCsv) trialsCsv->append(trialRow(trial, t));
+      const bool every = logEvery > 0 && trial % std::uint64_t(logEvery) == 0;
+      if (every || trial == 1 || std::int64_t(trial) == run.trials) {
+        writeStepLog(*out / numbered("steps", trial), t);
+        t.recording()->writeCsv((*out / numbered("trajectory", trial)).string());
+      }
     }
+    settlingRun.afterTrial(a, t, s, run.seed);  // last: a greedy episode replaces t's logs
   }
 
   /// The IK counts of the whole run: this invocation's task's plus those of
@@ -352,7 +366,7 @@ struct BasicStampingSetup : StampingVariant<Task> {
     j.add("trial_seconds", double(t.maxSteps()) * task.dt).add("mean_time_to_fall_last_100", last);
     for (const auto& [key, member] : aegsbfn::examples::kIkCountKeys)
       j.add(key, static_cast<unsigned long long>(ik.*member));
-    j.add("noise", "low-pass Gaussian");
+    j.add("noise", "low-pass Gaussian").add("noise_trial_scale", settlingRun.scale());
   }
 };
 

@@ -21,10 +21,9 @@
 #include <vector>
 
 #include "aegsbfn/io/agent_checkpoint.hpp"
-#include "aegsbfn/io/monitor_reader.hpp"
-#include "aegsbfn/learning/success_settling.hpp"
 #include "common/episode.hpp"
 #include "common/learning_program.hpp"
+#include "common/settling_run.hpp"
 #include "common/trials_csv.hpp"
 #include "standup/standup_setup.hpp"
 #include "standup/standup_task.hpp"
@@ -58,8 +57,7 @@ std::string trajectoryName(std::uint64_t trial) {
 /// hooks (replay, inspection, trials.csv, trajectories, success settling,
 /// perturbed evaluation).
 struct StandUpProgram : aegsbfn::examples::StandUpSetup {
-  std::optional<aegsbfn::SuccessSettling> settling;
-  std::optional<std::ofstream> settleCsv;
+  aegsbfn::examples::SettlingRun settlingRun;
   std::optional<std::string> perturbedFlag;               ///< --eval-perturbed (run.eval_perturbed)
   Eigen::Vector3d targetLower = Eigen::Vector3d::Zero();  ///< of makeTask()'s task
   Eigen::Vector3d targetUpper = Eigen::Vector3d::Zero();
@@ -107,37 +105,7 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
     if (!inspect.empty() || replay) t.setEvaluation(true);  // from the evaluations' start
     if (!inspect.empty()) return inspectCheckpoints(a, t, out);
     if (!replay) {
-      if (settleGreedyEvery < 0)
-        throw aegsbfn::examples::UsageError("noise.settle_greedy_every must be >= 0, got " +
-                                            std::to_string(settleGreedyEvery));
-      if (settle.floor < 1.0) settling.emplace(settle);
-      const std::uint64_t done = a.counters().trials;
-      if (settling && done > 0 && out) {  // --resume: the finished outcomes again, in order
-        if (settleGreedyEvery == 0) {
-          const aegsbfn::io::MonitorLog log = aegsbfn::io::readMonitor(
-              *out / "monitor.csv",
-              aegsbfn::io::MonitorTail::DropTorn);  // a torn last row: dropped
-          for (const aegsbfn::io::MonitorRow& r : log.rows)
-            if (r.trial <= done) settling->record(r.success);
-        } else {
-          std::ifstream in(*out / "settle-greedy.csv");
-          std::vector<std::string> kept;
-          for (std::string line; std::getline(in, line);) {
-            if (line.empty()) continue;
-            const std::uint64_t trial = std::stoull(line.substr(0, line.find(',')));
-            if (trial > done) break;
-            settling->record(line.back() == '1');
-            kept.push_back(line);
-          }
-          std::ofstream cut(*out / "settle-greedy.csv", std::ios::trunc);
-          for (const std::string& l : kept) cut << l << '\n';
-        }
-        a.noise().setTrialScale(settling->scale());
-      }
-      if (settling && settleGreedyEvery > 0 && out) {
-        std::filesystem::create_directories(*out);
-        settleCsv.emplace(*out / "settle-greedy.csv", std::ios::app);
-      }
+      settlingRun.begin(settling, a, out);
       if (visualize) throw aegsbfn::examples::UsageError("--visualize needs --replay");
       if (out) trialsCsv.emplace(*out, kTrialsHeader, a.counters().trials);  // cut back on --resume
       return std::nullopt;
@@ -180,14 +148,7 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
       if (first || every || last || trial == 1)
         t.recording()->writeCsv((*out / trajectoryName(trial)).string());
     }
-    if (!settling) return;
-    if (settleGreedyEvery == 0) {  // on the learning trials' outcomes
-      settling->record(s.success.value_or(false));
-      a.noise().setTrialScale(settling->scale());
-    } else if (const std::optional<bool> stood = aegsbfn::settleOnGreedyEpisode(
-                   *settling, a, t, trial, settleGreedyEvery, run.seed)) {
-      if (settleCsv) *settleCsv << trial << ',' << (*stood ? 1 : 0) << std::endl;
-    }
+    settlingRun.afterTrial(a, t, s, run.seed);
   }
 
   /// --inspect: see addFlags. The standing state s* is the last state of
@@ -381,7 +342,7 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
     j.add("action_clips", static_cast<unsigned long long>(clipsBefore + t.actionClips()))
         .add("target_clamps", static_cast<unsigned long long>(clampsBefore + t.targetClamps()))
         .add("noise", noise.v1 > noise.v0 ? "low-pass Gaussian, value-scaled" : "low-pass Gaussian")
-        .add("noise_trial_scale", settling ? settling->scale() : 1.0);
+        .add("noise_trial_scale", settlingRun.scale());
   }
 };
 

@@ -34,12 +34,12 @@
 #include <utility>
 #include <vector>
 
-#include "aegsbfn/learning/success_settling.hpp"
 #include "aegsbfn/learning/value_scaled_low_pass_noise.hpp"
 #include "aegsbfn/simbody/urdf_reader.hpp"
 #include "common/learning_program.hpp"
 #include "common/model_files.hpp"
 #include "common/parameter_table.hpp"
+#include "common/settling_run.hpp"
 #include "standup/standup_task.hpp"
 
 namespace aegsbfn::examples {
@@ -61,13 +61,10 @@ struct StandUpSetup {
   Noise::Params noise{
       .lowPass = {.sigma = 0.3, .tau = 0.1}, .v0 = -6.0, .v1 = -1.0, .minScale = 0.1};
   /// Exploration that settles as the greedy controller succeeds
-  /// (success_settling.hpp; ours, not the paper's): after every 25th trial
-  /// a greedy episode, and the noise scaled by 1 - 0.9 S / 4, S the stands
-  /// among the last 4 greedy episodes. floor 1 is off: the paper's method.
-  SuccessSettling::Params settle{.window = 4, .floor = 0.1};
-  /// 0: the settling counts the learning trials' successes; N: it counts a
-  /// greedy episode's after every N trials (logged in settle-greedy.csv).
-  std::int64_t settleGreedyEvery = 25;
+  /// (common/settling_run.hpp; ours, not the paper's): after every 25th
+  /// trial a greedy episode, and the noise scaled by 1 - 0.9 S / 4, S the
+  /// stands among the last 4 greedy episodes. floor 1 is off: the paper's method.
+  SettlingConfig settling{.settle = {.window = 4, .floor = 0.1}, .greedyEvery = 25};
   /// Perturbed evaluation starts (--eval-perturbed; task.perturb_* keys).
   StandUpPerturbationParams perturbation;
   std::int64_t trajectoryEvery = 500;
@@ -158,14 +155,7 @@ struct StandUpSetup {
           "value scaling (on when v1 > v0; off by default): full noise where V(s) <= v0");
     t.add("noise.v1", &noise.v1, "value scaling: noise times min_scale where V(s) >= v1");
     t.add("noise.min_scale", &noise.minScale, "value scaling: the smallest factor, in [0, 1]");
-    t.add("noise.settle_floor", &settle.floor,
-          "success settling: noise factor when every trial of the window succeeded, in [0, 1] "
-          "(1: off; not in the paper)");
-    t.add("noise.settle_window", &settle.window,
-          "success settling: outcomes (trials, or greedy episodes) the success rate is taken over");
-    t.add("noise.settle_greedy_every", &settleGreedyEvery,
-          "success settling: 0 counts the learning trials' successes; N counts a greedy "
-          "episode's after every N trials");
+    settling.declare(t);
     t.add("run.eval_perturbed", &perturbedEpisodes,
           "greedy episodes from perturbed starts (task.perturb_*) after learning and with "
           "--replay (0: none)");
@@ -215,7 +205,7 @@ struct StandUpSetup {
 
   /// Validates the settling parameters, with the noise's (makeAgent calls it
   /// when it builds the agent, which builds the noise with agent.dt).
-  void checkNoise() const { (void)SuccessSettling(settle); }
+  void checkNoise() const { settling.validate(); }
 };
 
 }  // namespace aegsbfn::examples

@@ -16,7 +16,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "aegsbfn/growth/a_gsbfn.hpp"
+#include "aegsbfn/learning/actor_critic.hpp"
 #include "aegsbfn/learning/train.hpp"
+#include "aegsbfn/learning/value_scaled_low_pass_noise.hpp"
 #include "aegsbfn/learning/white_gaussian_noise.hpp"
 #include "classic/maze_setup.hpp"
 #include "classic/mountaincar_setup.hpp"
@@ -25,6 +28,7 @@
 #include "common/learning_program.hpp"
 #include "common/number_parse.hpp"
 #include "common/parameter_table.hpp"
+#include "common/settling_run.hpp"
 #include "test_types.hpp"
 
 namespace fs = std::filesystem;
@@ -604,3 +608,70 @@ TEST_CASE("aegsbfn-mountaincar: 30 seeded trials reach the goal", "[programs][le
   fs::remove_all(out);
 }
 #endif
+
+namespace {
+using SettlingAgent = ActorCritic<2, 1, AGsbfnGrowth, AGsbfnGrowth, ValueScaledLowPassNoise>;
+
+/// An agent that has finished `trials` trials (its counters say so).
+SettlingAgent settlingAgent(std::uint64_t trials) {
+  ActorCriticParams p;
+  p.actor.uMax = {1.0};
+  auto shape = ShapeMatrix<2>::uniform(2, 1.0);
+  SettlingAgent a(p, SettlingAgent::ActorNetwork(shape), SettlingAgent::CriticNetwork(shape), {},
+                  {}, {.lowPass = {.sigma = 0.3}}, RandomStream(1));
+  ActorCriticCounters c;
+  c.trials = trials;
+  a.restoreCounters(c);
+  return a;
+}
+}  // namespace
+
+TEST_CASE(
+    "SettlingRun: a resume records settle-greedy.csv up to the checkpoint's trial and cuts the "
+    "rest, a torn last line is dropped, a bad line is named, and off writes nothing",
+    "[programs][settling]") {
+  const fs::path dir = freshDir("settling-run");
+  fs::create_directories(dir);
+  const fs::path log = dir / SettlingRun::kLogFile;
+  const SettlingConfig config{.settle = {.window = 4, .floor = 0.2}, .greedyEvery = 5};
+
+  // five greedy episodes logged, the checkpoint at trial 20: four of them count
+  std::ofstream(log) << "5,1\n10,0\n15,1\n20,1\n25,1\n";
+  SettlingAgent a = settlingAgent(20);
+  SettlingRun r;
+  r.begin(config, a, dir);
+  CHECK(r.scale() == Approx(1.0 - 0.8 * 3.0 / 4.0));  // oracle: S = 3 of the window of 4
+  CHECK(a.noise().trialScale() == r.scale());
+  {
+    std::ifstream in(log);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    CHECK(text == "5,1\n10,0\n15,1\n20,1\n");
+  }
+
+  // a line torn by a kill is dropped; one inside the file is an error naming it
+  std::ofstream(log, std::ios::trunc) << "5,1\n10,0\n15,";
+  SettlingAgent b = settlingAgent(15);
+  SettlingRun torn;
+  torn.begin(config, b, dir);
+  CHECK(torn.scale() == Approx(1.0 - 0.8 * 1.0 / 4.0));
+  std::ofstream(log, std::ios::trunc) << "5,1\n10,x\n15,1\n";
+  SettlingAgent c = settlingAgent(15);
+  SettlingRun bad;
+  CHECK_THROWS_WITH(bad.begin(config, c, dir),
+                    Catch::Contains(log.string() + ":2: expected \"trial,0|1\", got '10,x'"));
+
+  // off (floor 1): scale 1, the agent's noise untouched, no log opened
+  fs::remove(log);
+  SettlingAgent d = settlingAgent(15);
+  SettlingRun off;
+  off.begin(SettlingConfig{}, d, dir);
+  CHECK_FALSE(off.enabled());
+  CHECK(off.scale() == 1.0);
+  CHECK(d.noise().trialScale() == 1.0);
+  CHECK_FALSE(fs::exists(log));
+  SettlingConfig negative;
+  negative.greedyEvery = -1;
+  CHECK_THROWS_WITH(off.begin(negative, d, dir),
+                    Catch::Contains("noise.settle_greedy_every must be >= 0, got -1"));
+  fs::remove_all(dir);
+}

@@ -155,13 +155,16 @@ TEST_CASE("stamping gait: timeline, lift and sway of the template", "[stamping]"
 
 TEST_CASE("stamping gait: bad template files fail with the line and the reason", "[stamping]") {
   const std::string head = std::string(kGaitHeader) + "\n";
-  const auto message = [](const fs::path& p) {
+  const auto message = [](const fs::path& p) {  // the file is removed after it is read
+    std::string what = "no error";
     try {
       (void)readStampingGait(p.string());
     } catch (const std::runtime_error& e) {
-      return std::string(e.what());
+      what = e.what();
     }
-    return std::string("no error");
+    std::error_code ignored;
+    fs::remove(p, ignored);
+    return what;
   };
   CHECK_THAT(message("/nonexistent/gait.csv"), Catch::Contains("cannot open"));
   CHECK_THAT(message(writeFile("gait-header", "t,support\n0,double,0,0,0,0\n")),
@@ -548,6 +551,56 @@ TEST_CASE(
   CHECK_FALSE(fs::exists(none));
   for (const fs::path& p : {whole, resumed, log, fs::path(log.string() + ".yaml")})
     fs::remove_all(p);
+}
+
+TEST_CASE(
+    "aegsbfn-stamping: the greedy-gated success settling is off by default, logs each greedy "
+    "episode in settle-greedy.csv, acts once they stamp, and a resumed run repeats it",
+    "[stamping][settling]") {
+  const fs::path cfg = freshDir("settle-cfg"), on = freshDir("settle-on"),
+                 off = freshDir("settle-off"), resumed = freshDir("settle-resumed"),
+                 log = freshDir("settle-log");
+  // The template's first 0.4 s (double support, before the first lift): a
+  // fresh actor's greedy episode stamps it, so the settling acts from trial 1.
+  fs::create_directories(cfg);
+  {
+    std::ifstream in(kGait);
+    std::ofstream gait(cfg / "short.csv");
+    std::string line;
+    for (int k = 0; k < 41 && std::getline(in, line); ++k) gait << line << '\n';
+  }
+  const std::string task = "task:\n  gait_file: " + (cfg / "short.csv").string() + "\n";
+  std::ofstream(cfg / "off.yaml") << task;
+  std::ofstream(cfg / "on.yaml")
+      << task << "noise:\n  settle_floor: 0.1\n  settle_window: 2\n  settle_greedy_every: 1\n";
+  const std::string args = "--trials 4 --seed 2 --eval 0 --checkpoint-every 2 --config ";
+  REQUIRE(runLogged(args + (cfg / "on.yaml").string() + " --out " + on.string(), log) == 0);
+  REQUIRE(runLogged(args + (cfg / "off.yaml").string() + " --out " + off.string(), log) == 0);
+  CHECK(lines(on / "settle-greedy.csv") ==
+        std::vector<std::string>{"1,1", "2,1", "3,1", "4,1"});  // trial, greedy episode stamped
+  CHECK_FALSE(fs::exists(off / "settle-greedy.csv"));
+  const auto a = monitorRowsWithoutTime(on / "monitor.csv"),
+             b = monitorRowsWithoutTime(off / "monitor.csv");
+  REQUIRE(a.size() == 5);  // the header and 4 trials
+  REQUIRE(b.size() == 5);
+  CHECK(a[1] == b[1]);  // the first trial runs before any greedy episode
+  CHECK(a != b);        // then the noise is settled: other draws, other rows
+  CHECK(YAML::LoadFile((on / "summary.json").string())["noise_trial_scale"].as<double>() ==
+        Approx(0.1));  // both of the last 2 greedy episodes stamped
+  const YAML::Node defaults = YAML::LoadFile((off / "config.yaml").string());
+  CHECK(defaults["noise"]["settle_floor"].as<double>() == 1.0);
+  CHECK(YAML::LoadFile((off / "summary.json").string())["noise_trial_scale"].as<double>() == 1.0);
+
+  // resumed at trial 2 after a killed run's line: settle-greedy.csv cut back and read
+  REQUIRE(runLogged("--trials 2 --seed 2 --eval 0 --checkpoint-every 2 --config " +
+                        (cfg / "on.yaml").string() + " --out " + resumed.string(),
+                    log) == 0);
+  std::ofstream(resumed / "settle-greedy.csv", std::ios::app) << "3,0\n";
+  REQUIRE(runLogged("--trials 4 --extend-trials --eval 0 --resume latest --out " + resumed.string(),
+                    log) == 0);
+  CHECK(monitorRowsWithoutTime(resumed / "monitor.csv") == a);
+  CHECK(lines(resumed / "settle-greedy.csv") == lines(on / "settle-greedy.csv"));
+  for (const fs::path& p : {cfg, on, off, resumed, log}) fs::remove_all(p);
 }
 
 TEST_CASE(
