@@ -32,10 +32,10 @@
 //                                                           // checkpoints, restored on resume
 //     static constexpr EvalRanking evalRanking = ...;      // what ranks evaluations of the
 //                                                           // same success rate (the best one)
-//     using Variant = ...;  bool selectsVariant() const;    // a second build of the program
-//         // (another task type or dimension) that the config selects: when the parsed
-//         // config makes selectsVariant() true, the command line is parsed again with
-//         // Variant, a Setup declaring the same keys, and Variant runs
+//     using Variants = std::tuple<...>;  int variant() const;  // other builds of the program
+//         // (other task types or dimensions) that the config selects: when the parsed
+//         // config makes variant() k >= 0 (-1: this build), the command line is parsed
+//         // again with the k-th of Variants, a Setup declaring the same keys, and it runs
 //   };
 // and main() is `return runLearningProgram<Setup>(argc, argv);`.
 //
@@ -95,6 +95,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <utility>
 #include <variant>
@@ -834,7 +835,26 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
 /// Parses the command line and the config, validates, trains, evaluates and
 /// writes the outputs. Returns the process exit status (0, 1 run error, 2 usage).
 template <class Setup>
-int runLearningProgram(int argc, char** argv, Setup setup = {}) {
+int runLearningProgram(int argc, char** argv, Setup setup = {});
+
+namespace detail {
+
+/// Runs the k-th Setup of Variants (a Setup's variants, see the file comment).
+template <class Variants, std::size_t... K>
+int runVariant(int k, int argc, char** argv, std::index_sequence<K...>) {
+  static_assert((!requires { typename std::tuple_element_t<K, Variants>::Variants; } && ...),
+                "a Setup's variant must not have variants of its own");
+  int status = -1;
+  ((k == int(K) ? (status = runLearningProgram<std::tuple_element_t<K, Variants>>(argc, argv)) : 0),
+   ...);
+  if (status < 0) throw std::logic_error("Setup::variant() is past its Variants");
+  return status;
+}
+
+}  // namespace detail
+
+template <class Setup>
+int runLearningProgram(int argc, char** argv, Setup setup) {
   try {
     ParameterTable table;
     RunConfig& run = setup.run;
@@ -922,12 +942,13 @@ int runLearningProgram(int argc, char** argv, Setup setup = {}) {
     if (run.growth != "ae" && run.growth != "a" && run.growth != "none")
       throw UsageError("run.growth must be ae, a or none, got " + run.growth);
     // Dimensions are compile-time: a config that asks for another state or
-    // action space runs the Setup's variant, which parses the same input.
-    if constexpr (requires { typename Setup::Variant; }) {
-      static_assert(
-          !requires { typename Setup::Variant::Variant; },
-          "a Setup's Variant must not have a variant of its own");
-      if (setup.selectsVariant()) return runLearningProgram<typename Setup::Variant>(argc, argv);
+    // action space runs one of the Setup's variants, which parses the same input.
+    if constexpr (requires { typename Setup::Variants; }) {
+      using Variants = typename Setup::Variants;
+      const int k = setup.variant();
+      if (k >= 0)
+        return detail::runVariant<Variants>(
+            k, argc, argv, std::make_index_sequence<std::tuple_size_v<Variants>>{});
     }
     if (ckpt.resume && *ckpt.resume == "latest") {
       if (!outDir || outDir->empty())

@@ -33,6 +33,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <vector>
 
@@ -57,7 +58,8 @@ using aegsbfn::examples::StampingTask;
 std::string trialsHeader() {
   std::string h = "trial,outcome,steps,time_s,fall_direction,p_min,p_max";
   for (int k = 1; k <= 12; ++k) h += ",clearance_" + std::to_string(k);
-  return h + ",ik_not_converged,ik_singular,ik_joint_limit,action_clips,p_clamps";
+  return h +
+         ",ik_not_converged,ik_singular,ik_joint_limit,action_clips,p_clamps,z_min,z_max,z_clamps";
 }
 
 template <class Task>
@@ -73,23 +75,25 @@ std::string trialRow(std::uint64_t trial, const Task& t) {
     std::snprintf(buf, sizeof buf, ",%.5f", c);
     row += buf;
   }
-  std::snprintf(buf, sizeof buf, ",%llu,%llu,%llu,%llu,%llu",
+  std::snprintf(buf, sizeof buf, ",%llu,%llu,%llu,%llu,%llu,%.6f,%.6f,%llu",
                 static_cast<unsigned long long>(s.ik.notConverged),
                 static_cast<unsigned long long>(s.ik.singular),
                 static_cast<unsigned long long>(s.ik.jointLimit),
                 static_cast<unsigned long long>(s.actionClips),
-                static_cast<unsigned long long>(s.pClamps));
+                static_cast<unsigned long long>(s.pClamps), s.zMin, s.zMax,
+                static_cast<unsigned long long>(s.zClamps));
   return row + buf;
 }
 
 template <class Task>
 void writeStepLog(const std::filesystem::path& file, const Task& t) {
   std::ofstream out(file, std::ios::trunc);
-  out << "t,p,p_ideal,r_hip_roll,r_hip_roll_ideal,trunk_roll,idle_clearance,reward\n";
-  char buf[200];
+  out << "t,p,p_ideal,r_hip_roll,r_hip_roll_ideal,trunk_roll,idle_clearance,reward,waist_z\n";
+  char buf[220];
   for (const auto& r : t.stepLog()) {
-    std::snprintf(buf, sizeof buf, "%.2f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", r.t, r.p, r.pIdeal,
-                  r.rightHipRoll, r.rightHipRollIdeal, r.trunkRoll, r.clearance, r.reward);
+    std::snprintf(buf, sizeof buf, "%.2f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", r.t, r.p,
+                  r.pIdeal, r.rightHipRoll, r.rightHipRollIdeal, r.trunkRoll, r.clearance, r.reward,
+                  r.waistZ);
     out << buf;
   }
   if (!out) throw std::runtime_error("cannot write " + file.string());
@@ -105,12 +109,15 @@ std::string numbered(const char* stem, std::uint64_t trial) {
 template <class Task>
 struct BasicStampingSetup;
 
-/// The paper's 20-D state runs the 22-D build when task.observe_phase is set.
+/// The paper's build (20-D state, 1-D action) runs the 22-D build when
+/// task.observe_phase is set and the 2-D action build when
+/// task.waist_z_action is (variant()).
 template <class Task>
 struct StampingVariant {};
 template <>
 struct StampingVariant<StampingTask> {
-  using Variant = BasicStampingSetup<aegsbfn::examples::PhaseStampingTask>;
+  using Variants = std::tuple<BasicStampingSetup<aegsbfn::examples::PhaseStampingTask>,
+                              BasicStampingSetup<aegsbfn::examples::WaistZStampingTask>>;
 };
 
 template <class Task>
@@ -121,8 +128,9 @@ struct BasicStampingSetup : StampingVariant<Task> {
   // scale that the success settling sets.
   using Noise = aegsbfn::ValueScaledLowPassNoise;
   static constexpr int StateDim = Task::kStateDim;
-  static constexpr int ActionDim = 1;
+  static constexpr int ActionDim = Task::kActionDim;
   static constexpr bool kObservesPhase = std::is_same_v<Task, aegsbfn::examples::PhaseStampingTask>;
+  static constexpr bool kWaistZ = std::is_same_v<Task, aegsbfn::examples::WaistZStampingTask>;
   // The best evaluation is the one that stamps longest: under either reward
   // every running step costs, so a higher return can be an earlier fall.
   static constexpr aegsbfn::examples::EvalRanking evalRanking =
@@ -133,7 +141,7 @@ struct BasicStampingSetup : StampingVariant<Task> {
       "template and an actor-critic with AE-GSBFN networks learns the lateral waist motion that "
       "keeps the balance, the paper's second experiment (success: no fall in the 17.9 s trial).";
 
-  typename Task::Params task{.observePhase = kObservesPhase};
+  typename Task::Params task{.observePhase = kObservesPhase, .waistZAction = kWaistZ};
   // sigma 0.3 (ours): with 1.0 seed 1 drifts to a policy that throws the waist
   // left and falls within 0.5 s (docs/stamping.md).
   Noise::Params noise{.lowPass = {.sigma = 0.3, .tau = 0.1}};
@@ -145,7 +153,8 @@ struct BasicStampingSetup : StampingVariant<Task> {
   std::string policy = "learn";
   AgentConfig agent = [] {
     AgentConfig c;  // gamma, alpha, beta, lambda, dt are the paper's (the library's defaults)
-    c.learner.actor.uMax = {aegsbfn::examples::StampingParams{}.uMax};  // 2.5 mm per step (ours)
+    // 2.5 mm per step (ours), for p and, with the waist-z action, for z
+    c.learner.actor.uMax = {aegsbfn::examples::StampingParams{}.uMax};
     c.actorShape.clear();
     for (int k = 0; k < 10; ++k) c.actorShape.insert(c.actorShape.end(), {2.0, 1.1});
     // The phase's sin and cos (ours): along the phase alone a unit's
@@ -190,6 +199,11 @@ struct BasicStampingSetup : StampingVariant<Task> {
     t.add("task.observe_phase", &task.observePhase,
           "add the template's gait phase to the state as its sin and cos (22-D; ours); the "
           "actor and critic shapes then need 22 entries (the default gives the phase 4.0)");
+    t.add("task.waist_z_action", &task.waistZAction,
+          "add the waist's height offset z as a second action, u_z its change per step "
+          "(|u_z| <= agent.u_max; ours, the chapter's future work)");
+    t.add("task.waist_z_min", &task.waistZMin, "waist-z action: lowest z (<= 0), m");
+    t.add("task.waist_z_max", &task.waistZMax, "waist-z action: highest z (>= 0), m");
     t.add("task.max_roll", &task.maxRoll, "|trunk roll| above it is a fall, rad");
     t.add("task.max_pitch", &task.maxPitch, "|trunk pitch| above it is a fall, rad");
     t.add("task.min_waist_height", &task.minWaistHeight, "waist below it is a fall, m");
@@ -209,8 +223,14 @@ struct BasicStampingSetup : StampingVariant<Task> {
   /// Validates the settling parameters (makeAgent validates the noise's).
   void checkNoise() const { settling.validate(); }
 
-  /// The 20-D program runs the 22-D build when the config sets task.observe_phase.
-  [[nodiscard]] bool selectsVariant() const noexcept { return task.observePhase; }
+  /// The build the config selects (StampingVariant): -1 this one, 0 the
+  /// phase, 1 the waist-z action. Throws UsageError when both are set.
+  [[nodiscard]] int variant() const {
+    if (task.observePhase && task.waistZAction)
+      throw aegsbfn::examples::UsageError(
+          "task.observe_phase and task.waist_z_action: the two together are not built; set one");
+    return task.observePhase ? 0 : task.waistZAction ? 1 : -1;
+  }
 
   void addFlags(CLI::App& app) {
     app.add_option("--policy", policy,
@@ -268,8 +288,9 @@ struct BasicStampingSetup : StampingVariant<Task> {
     const auto& s = t.trialStats();
     std::cout << what << ": " << toString(t.outcome()) << " after " << double(t.steps()) * task.dt
               << " s (of " << double(t.maxSteps()) * task.dt << " s), fall direction "
-              << toString(t.direction()) << ", p in [" << s.pMin << ", " << s.pMax
-              << "] m, idle-foot peak clearance per step (mm):";
+              << toString(t.direction()) << ", p in [" << s.pMin << ", " << s.pMax << "] m";
+    if (kWaistZ) std::cout << ", z in [" << s.zMin << ", " << s.zMax << "] m";
+    std::cout << ", idle-foot peak clearance per step (mm):";
     for (double c : s.clearance) std::cout << ' ' << std::round(c * 10000.0) / 10.0;
     // The returns show what the reward asks of a learner: under the eq. 22
     // reading a short trial that keeps p still can be worth more than the
@@ -313,7 +334,7 @@ struct BasicStampingSetup : StampingVariant<Task> {
     (void)aegsbfn::examples::runEpisode(t, run.seed, [&](const typename Task::State& s) {
       if (replay) return typename Task::Action(a.greedyAction(s));
       if (policy == "scripted") return typename Task::Action(t.idealAction());
-      return typename Task::Action(0.0);  // hold
+      return typename Task::Action(Task::Action::Zero());  // hold
     });
     const std::string what = replay ? "replay of " + *replay + " (" +
                                           std::to_string(a.counters().trials) + " trials learned)"

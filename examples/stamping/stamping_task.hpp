@@ -7,6 +7,10 @@
 // Action (1-D, m): u(t) = the change of p(t), the lateral (y, left > 0)
 // position of the waist centre over the feet' midpoint (eq. 21); clipped to
 // |u| <= uMax and p to |p| <= pMax (both counted).
+// WaistZStampingTask (task.waist_z_action, ours; the chapter's future work)
+// adds a second action, u_z(t) = the change of z(t), the waist's height
+// offset from waistHeight: |u_z| <= uMax, z in [waistZMin, waistZMax]
+// (both counted, the clip as an action clip, the range as zClamps).
 // Motion: at each control step the template row of the next instant gives
 // the support leg and the idle foot's height. The waist (pelvis, kept level
 // and upright) is placed at (waistX, p, waistHeight) over the feet, the
@@ -167,6 +171,8 @@ struct StampingTrialStats {
   std::array<double, 12> clearance{};
   IkCounts ik;
   std::uint64_t actionClips = 0, pClamps = 0;
+  std::uint64_t zClamps = 0;      ///< z held at its range (the waist-z action only)
+  double zMin = 0.0, zMax = 0.0;  ///< m, range of z(t) (0 without the waist-z action)
 };
 
 /// One row of the per-step log of a trial (for Figs. 15-16).
@@ -179,6 +185,7 @@ struct StampingStepLog {
   double trunkRoll = 0.0;          ///< rad
   double clearance = 0.0;          ///< m, the idle foot's lowest sole point (0 in double support)
   double reward = 0.0;
+  double waistZ = 0.0;  ///< m, the waist's height offset z (0 without the waist-z action)
 };
 
 /// Parameters of StampingTask (config keys task.*; docs/stamping.md).
@@ -204,6 +211,14 @@ struct StampingParams {
   double fallReward = -20.0;
   /// Whether the state carries the gait phase (ours; PhaseStampingTask, 22-D).
   bool observePhase = false;
+  /// Whether the waist's height is a second action (ours; WaistZStampingTask).
+  bool waistZAction = false;
+  /// m, the range of the waist's height offset z (the waist-z action; ours):
+  /// down by up to 20 mm, the idle foot's peak height, and not up: above the
+  /// crouch the support knee is all but straight (at +5 mm the IK gives
+  /// singular solutions).
+  double waistZMin = -0.02;
+  double waistZMax = 0.0;
   double maxRoll = 0.5;          ///< rad
   double maxPitch = 0.5;         ///< rad
   double minWaistHeight = 0.15;  ///< m
@@ -228,6 +243,11 @@ struct StampingParams {
     p.requirePositive("p_max", pMax);
     if (!(waistHeight > 0.1 && waistHeight < 0.237))
       p.add("waist_height must be in (0.1, 0.237) m (the leg is 0.237 m), got ", waistHeight);
+    if (!(waistZMin <= 0.0 && waistZMax >= 0.0))
+      p.add("waist_z_min must be <= 0 <= waist_z_max, got ", waistZMin, " and ", waistZMax);
+    else if (!(waistHeight + waistZMin > 0.1 && waistHeight + waistZMax < 0.237))
+      p.add("waist_height + waist_z_min and + waist_z_max must be in (0.1, 0.237) m, got ",
+            waistHeight + waistZMin, " and ", waistHeight + waistZMax);
     if (!(std::abs(waistX) < 0.05)) p.add("waist_x must be in (-0.05, 0.05) m, got ", waistX);
     if (!(footY > 0.0 && footY < 0.1)) p.add("foot_y must be in (0, 0.1) m, got ", footY);
     p.requireFinite("reward_weight", rewardWeight);
@@ -328,14 +348,16 @@ class StampingLegIk {
   double lower_[6]{}, upper_[6]{};
 };
 
-/// The stamping task; ObservePhase: the state adds the gait phase (see the
-/// file comment). Use the names StampingTask and PhaseStampingTask.
-template <bool ObservePhase>
+/// The stamping task; ObservePhase: the state adds the gait phase; WaistZ:
+/// the waist's height is a second action (see the file comment). Use the
+/// names StampingTask, PhaseStampingTask and WaistZStampingTask.
+template <bool ObservePhase, bool WaistZ = false>
 class BasicStampingTask {
  public:
   static constexpr int kStateDim = ObservePhase ? 22 : 20;
+  static constexpr int kActionDim = WaistZ ? 2 : 1;
   using State = Vector<double, kStateDim>;
-  using Action = Vector<double, 1>;
+  using Action = Vector<double, kActionDim>;
   using Params = StampingParams;
 
   explicit BasicStampingTask(Params params = {})
@@ -347,7 +369,7 @@ class BasicStampingTask {
     const RobotModel model = readUrdf(params_.modelFile);
     // The start posture: the template's first row with p = 0.
     IkCounts startCounts;
-    const auto q = legAngles(0, 0.0, startCounts);
+    const auto q = legAngles(0, 0.0, 0.0, startCounts);
     if (startCounts.failures() > 0)
       throwInvalidArgument("StampingTask", "the start posture (waist_height ", params_.waistHeight,
                            " m, waist_x ", params_.waistX,
@@ -387,7 +409,7 @@ class BasicStampingTask {
   Transition<State> step(const Action& action) {
     AEGSBFN_ASSERT(outcome_ == StampingOutcome::Running,
                    "StampingTask::step after the trial ended");
-    if (!std::isfinite(action[0])) {  // std::clamp would pass a NaN on to p and the IK
+    if (!action.allFinite()) {  // std::clamp would pass a NaN on to p and the IK
       ++steps_;
       outcome_ = StampingOutcome::NonFiniteAction;
       return refusedActionTransition(state_, params_.fallReward);
@@ -397,8 +419,17 @@ class BasicStampingTask {
     const double p = std::clamp(p_ + u, -params_.pMax, params_.pMax);
     if (p != p_ + u) ++stats_.pClamps;
     p_ = p;
+    if constexpr (WaistZ) {
+      const double uz = std::clamp(action[1], -params_.uMax, params_.uMax);
+      if (uz != action[1]) ++stats_.actionClips;
+      const double z = std::clamp(z_ + uz, params_.waistZMin, params_.waistZMax);
+      if (z != z_ + uz) ++stats_.zClamps;
+      z_ = z;
+      stats_.zMin = std::min(stats_.zMin, z_);
+      stats_.zMax = std::max(stats_.zMax, z_);
+    }
     const std::size_t row = std::min<std::size_t>(std::size_t(steps_) + 1, gait_.size() - 1);
-    const auto q = legAngles(row, p_, stats_.ik);
+    const auto q = legAngles(row, p_, z_, stats_.ik);
     targets_ = startTargets_;
     for (int s = 0; s < 2; ++s)
       for (int i = 0; i < 6; ++i) {
@@ -446,15 +477,18 @@ class BasicStampingTask {
     }
     if (logging_)
       log_.push_back({double(steps_) * params_.dt, p_, g.waistY, angle(0, 1), g.hipRoll, imu_.roll,
-                      clearance, tr.reward});
+                      clearance, tr.reward, z_});
     return tr;
   }
 
   /// The action that follows the template's ideal lateral motion (the
-  /// scripted baseline): the change to the next row's waist_y, clipped.
+  /// scripted baseline): the change to the next row's waist_y, clipped (and
+  /// z kept).
   [[nodiscard]] Action idealAction() const {
     const std::size_t row = std::min<std::size_t>(std::size_t(steps_) + 1, gait_.size() - 1);
-    return Action(std::clamp(gait_[row].waistY - p_, -params_.uMax, params_.uMax));
+    Action a = Action::Zero();
+    a[0] = std::clamp(gait_[row].waistY - p_, -params_.uMax, params_.uMax);
+    return a;
   }
 
   [[nodiscard]] bool success() const noexcept { return outcome_ == StampingOutcome::Stamped; }
@@ -492,8 +526,9 @@ class BasicStampingTask {
   }
 
   /// The 12 leg angles (right then left, hip yaw ... ankle roll) for
-  /// template row `row` and waist position p, counting IK problems.
-  std::array<Eigen::Matrix<double, 6, 1>, 2> legAngles(std::size_t row, double p, IkCounts& c) {
+  /// template row `row`, waist position p and height offset z, counting IK problems.
+  std::array<Eigen::Matrix<double, 6, 1>, 2> legAngles(std::size_t row, double p, double z,
+                                                       IkCounts& c) {
     const GaitSample& g = gait_[row];
     std::array<Eigen::Matrix<double, 6, 1>, 2> q;
     for (int s = 0; s < 2; ++s) {
@@ -502,7 +537,7 @@ class BasicStampingTask {
           (s == 0 && g.support == Support::Left) || (s == 1 && g.support == Support::Right);
       const double h = idle ? g.idleHeight : 0.0;
       const Eigen::Vector3d ankle(-params_.waistX, sign * params_.footY - p,
-                                  h + Hoap1LegGeometry::ankleHeight - params_.waistHeight);
+                                  h + Hoap1LegGeometry::ankleHeight - params_.waistHeight - z);
       q[std::size_t(s)] = legs_[std::size_t(s)].solve(ankle, c);
     }
     return q;
@@ -527,6 +562,8 @@ class BasicStampingTask {
   [[nodiscard]] const State& state() const noexcept { return state_; }
   [[nodiscard]] const ImuReading& imu() const noexcept { return imu_; }
   [[nodiscard]] double p() const noexcept { return p_; }
+  /// m, the waist's height offset (0 without the waist-z action).
+  [[nodiscard]] double waistZ() const noexcept { return z_; }
   [[nodiscard]] StampingOutcome outcome() const noexcept { return outcome_; }
   [[nodiscard]] FallDirection direction() const noexcept { return direction_; }
   [[nodiscard]] const std::string& failureMessage() const noexcept { return failure_; }
@@ -552,6 +589,10 @@ class BasicStampingTask {
       throwInvalidArgument("StampingTask", "observe_phase is ", p.observePhase ? "true" : "false",
                            " but this task's state is ", kStateDim,
                            "-D (the phase needs PhaseStampingTask, 22-D)");
+    if (p.waistZAction != WaistZ)
+      throwInvalidArgument("StampingTask", "waist_z_action is ", p.waistZAction ? "true" : "false",
+                           " but this task's action is ", kActionDim,
+                           "-D (the waist-z action needs WaistZStampingTask, 2-D)");
     return p;
   }
   /// sin and cos of the gait phase per template row, computed once.
@@ -596,6 +637,7 @@ class BasicStampingTask {
     stats_ = StampingTrialStats{};
     for (int s = 0; s < 2; ++s) legs_[std::size_t(s)].setStart(startIk_[std::size_t(s)]);
     p_ = p0_ = 0.0;
+    z_ = 0.0;
     targets_ = startTargets_;
     steps_ = 0;
     observe();
@@ -624,6 +666,7 @@ class BasicStampingTask {
   ImuReading imu_;
   State state_ = State::Zero();
   double p_ = 0.0, p0_ = 0.0;
+  double z_ = 0.0;  ///< m, the waist's height offset (the waist-z action)
   bool trackTemplate_ = params_.rewardReference == "template";
   std::int64_t steps_ = 0;
   StampingOutcome outcome_ = StampingOutcome::Running;
@@ -637,8 +680,11 @@ class BasicStampingTask {
 using StampingTask = BasicStampingTask<false>;
 /// The state adds the gait phase (task.observe_phase, ours): 22-D.
 using PhaseStampingTask = BasicStampingTask<true>;
+/// The waist's height is a second action (task.waist_z_action, ours): 2-D actions.
+using WaistZStampingTask = BasicStampingTask<false, true>;
 
 static_assert(Task<StampingTask>, "StampingTask must satisfy the Task concept");
 static_assert(Task<PhaseStampingTask>, "PhaseStampingTask must satisfy the Task concept");
+static_assert(Task<WaistZStampingTask>, "WaistZStampingTask must satisfy the Task concept");
 
 }  // namespace aegsbfn::examples

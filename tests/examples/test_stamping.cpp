@@ -332,6 +332,63 @@ TEST_CASE(
                     Catch::Contains("observe_phase is true but this task's state is 20-D"));
 }
 
+TEST_CASE(
+    "WaistZStampingTask: with u_z = 0 it is StampingTask bit for bit, u_z lowers the waist within "
+    "its range (clips and clamps counted), and the task type must match task.waist_z_action",
+    "[stamping]") {
+  using Action = WaistZStampingTask::Action;
+  StampingParams withZ;
+  withZ.waistZAction = true;
+  StampingTask paper;
+  WaistZStampingTask task(withZ);
+  RandomStream rng(1);
+  REQUIRE(task.reset(rng) == paper.reset(rng));
+  for (int k = 0; k < 300; ++k) {  // the scripted sway through the first lift (row 135)
+    const Action u = task.idealAction();
+    REQUIRE(u[1] == 0.0);
+    const auto a = paper.step(paper.idealAction());
+    const auto b = task.step(u);
+    REQUIRE(a.reward == b.reward);
+    REQUIRE(a.next == b.next);
+  }
+
+  // Down at u_max per step, within the double support before the first lift.
+  task.setRecording(true);
+  task.reset(rng);
+  const double h0 = task.plant().basePose()[2], uMax = withZ.uMax;
+  for (int k = 1; k <= 4; ++k) {
+    task.step(Action(0.0, -uMax));
+    CHECK(task.waistZ() == Approx(-k * uMax));
+  }
+  task.step(Action(0.0, -10.0 * uMax));  // clipped to u_max
+  CHECK(task.waistZ() == Approx(-5.0 * uMax));
+  CHECK(task.trialStats().actionClips == 1);
+  for (int k = 0; k < 5; ++k) task.step(Action(0.0, -uMax));  // 10 steps down: past the 8 to -20 mm
+  CHECK(task.waistZ() == withZ.waistZMin);
+  CHECK(task.trialStats().zClamps >= 1);
+  for (int k = 0; k < 90; ++k) REQUIRE_FALSE(task.step(Action(0.0, 0.0)).terminal);
+  // The IK puts the pelvis 20 mm lower and the servos follow it.
+  CHECK(task.plant().basePose()[2] == Approx(h0 + withZ.waistZMin).margin(2e-3));
+  CHECK(task.trialStats().zMin == withZ.waistZMin);
+  CHECK(task.trialStats().zMax == 0.0);
+  CHECK(task.trialStats().ik.failures() == 0);
+  REQUIRE(task.stepLog().size() == 100);
+  CHECK(task.stepLog().back().waistZ == withZ.waistZMin);
+  task.reset(rng);  // up from the crouch is clamped at waist_z_max 0
+  const std::uint64_t before = task.trialStats().zClamps;
+  task.step(Action(0.0, uMax));
+  CHECK(task.waistZ() == 0.0);
+  CHECK(task.trialStats().zClamps == before + 1);
+
+  CHECK_THROWS_WITH(WaistZStampingTask(StampingParams{}),
+                    Catch::Contains("waist_z_action is false but this task's action is 2-D"));
+  CHECK_THROWS_WITH(StampingTask(withZ),
+                    Catch::Contains("waist_z_action is true but this task's action is 1-D"));
+  StampingParams bad = withZ;
+  bad.waistZMin = 0.01;
+  CHECK_THROWS_WITH(bad.validate(), Catch::Contains("waist_z_min must be <= 0 <= waist_z_max"));
+}
+
 TEST_CASE("StampingTask: a non-finite action ends the trial before it reaches the plant",
           "[stamping]") {
   StampingTask t;
@@ -551,6 +608,42 @@ TEST_CASE(
   CHECK_FALSE(fs::exists(none));
   for (const fs::path& p : {whole, resumed, log, fs::path(log.string() + ".yaml")})
     fs::remove_all(p);
+}
+
+TEST_CASE(
+    "aegsbfn-stamping: task.waist_z_action runs the 2-D action build, its resumed run repeats "
+    "the uninterrupted one, and the waist-z action with the phase is refused",
+    "[stamping]") {
+  const fs::path cfg = freshDir("z-cfg"), whole = freshDir("z-whole"),
+                 resumed = freshDir("z-resumed"), log = freshDir("z-log");
+  fs::create_directories(cfg);
+  std::ofstream(cfg / "z.yaml") << "task:\n  reward_reference: template\n  waist_z_action: true\n";
+  const std::string common = " --seed 3 --eval 0 --config " + (cfg / "z.yaml").string();
+  REQUIRE(runLogged("--trials 3" + common + " --out " + whole.string(), log) == 0);
+  CHECK(YAML::LoadFile((whole / "config.yaml").string())["task"]["waist_z_action"].as<bool>());
+  // The waist moved: trials.csv's z range and the step log's waist_z column.
+  const auto header = cells(lines(whole / "trials.csv")[0]);
+  const auto first = cells(lines(whole / "trials.csv")[1]);
+  REQUIRE(header.size() == first.size());
+  REQUIRE(header[header.size() - 3] == "z_min");
+  CHECK(std::stod(first[first.size() - 3]) < 0.0);
+  CHECK(cells(lines(whole / "steps-trial-00001.csv")[0]).back() == "waist_z");
+
+  REQUIRE(runLogged("--trials 2 --checkpoint-every 2" + common + " --out " + resumed.string(),
+                    log) == 0);
+  REQUIRE(runLogged("--trials 3 --extend-trials --eval 0 --resume latest --out " + resumed.string(),
+                    log) == 0);
+  CHECK(monitorRowsWithoutTime(resumed / "monitor.csv") ==
+        monitorRowsWithoutTime(whole / "monitor.csv"));
+  CHECK(lines(resumed / "trials.csv") == lines(whole / "trials.csv"));
+
+  std::ofstream(cfg / "both.yaml") << "task:\n  waist_z_action: true\n  observe_phase: true\n";
+  const fs::path none = freshDir("z-none");
+  CHECK(runLogged("--trials 1 --config " + (cfg / "both.yaml").string() + " --out " + none.string(),
+                  log) == 2);
+  CHECK_THAT(fileText(log), Catch::Contains("task.observe_phase and task.waist_z_action"));
+  CHECK_FALSE(fs::exists(none));
+  for (const fs::path& p : {cfg, whole, resumed, log}) fs::remove_all(p);
 }
 
 TEST_CASE(

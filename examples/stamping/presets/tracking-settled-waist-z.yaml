@@ -1,0 +1,14 @@
+# aegsbfn-stamping --config examples/stamping/presets/tracking-settled-waist-z.yaml
+#
+# tracking-settled.yaml with the waist's height as a second action (ours,
+# the chapter's future work: task.waist_z_action): u_z(t) = the change of
+# the waist's height offset z, |u_z| <= 2.5 mm per step, z from -20 mm to
+# 0 (the crouch). The idle-foot clearance with and without it:
+# docs/stamping.md, "The waist-z action".
+task:
+  reward_reference: template
+  waist_z_action: true
+noise:
+  settle_floor: 0
+  settle_window: 1
+  settle_greedy_every: 10
