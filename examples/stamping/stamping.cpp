@@ -10,7 +10,10 @@
 // 2 s, k0 0.01, w0 0.003; 1000 trials (the paper's Figs. 13-16 are at
 // trial 986). Ours (the chapter does not give them; docs/stamping.md):
 // u_max 2.5 mm per step, low-pass Gaussian exploration noise, the waist
-// height, the servo gains and the fall test.
+// height, the servo gains and the fall test. Options that are ours, off by
+// default: task.observe_phase (the gait phase in the state, 22-D),
+// task.waist_z_action (the waist's height as a second action), the success
+// settling (noise.settle_*, common/settling_run.hpp).
 //
 // --policy scripted runs one trial of the template's ideal lateral motion,
 // open loop; --policy hold one trial with p kept at p(0); both print the
@@ -24,7 +27,8 @@
 // clearance in each of the 12 steps, IK problems), steps-trial-NNNNN.csv
 // (per step: p, the ideal p, right hip roll measured and ideal, trunk roll,
 // idle-foot clearance, reward) and trajectory-trial-NNNNN.csv for the first
-// trial, every task.log_every-th and the last.
+// trial, every task.log_every-th and the last; settle-greedy.csv with the
+// greedy-gated settling.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
