@@ -138,18 +138,13 @@ class SettlingRun {
       ++line;
       if (row.empty()) continue;
       const std::size_t comma = row.find(',');
+      const std::string trial = row.substr(0, comma);
       const std::string flag = comma == std::string::npos ? "" : row.substr(comma + 1);
-      std::uint64_t trial = 0;
-      try {
-        trial = std::stoull(row.substr(0, comma));
-      } catch (const std::exception&) {
-        if (in.peek() == std::char_traits<char>::eof()) break;  // a torn last line
-        throw std::runtime_error(file.string() + ":" + std::to_string(line) +
-                                 ": expected \"trial,0|1\", got '" + row + "'");
-      }
-      if (trial > done) break;
-      if (flag != "0" && flag != "1") {
-        if (in.peek() == std::char_traits<char>::eof()) break;
+      const bool number =
+          !trial.empty() && trial.find_first_not_of("0123456789") == std::string::npos;
+      if (number && std::stoull(trial) > done) break;  // after the checkpoint: cut
+      if (!number || (flag != "0" && flag != "1")) {
+        if (in.peek() == std::char_traits<char>::eof()) break;  // a line torn by a kill
         throw std::runtime_error(file.string() + ":" + std::to_string(line) +
                                  ": expected \"trial,0|1\", got '" + row + "'");
       }
