@@ -91,6 +91,31 @@ std::vector<std::string> monitorRowsWithoutTime(const fs::path& file) {
   return out;
 }
 
+/// Runs 2 trials of `args` into `resumed` with a checkpoint at trial 2,
+/// calls `between` (e.g. to leave a killed run's line), resumes from the
+/// newest checkpoint up to `trials` and checks that monitor.csv (without
+/// its wall-clock column) and trials.csv are those of the uninterrupted
+/// run in `whole`.
+template <class Between>
+void checkResumeRepeats(const std::string& args, int trials, const fs::path& whole,
+                        const fs::path& resumed, const fs::path& log, Between between) {
+  REQUIRE(runLogged("--trials 2 --checkpoint-every 2" + args + " --out " + resumed.string(), log) ==
+          0);
+  between();
+  REQUIRE(runLogged("--trials " + std::to_string(trials) +
+                        " --extend-trials --eval 0 --resume latest --out " + resumed.string(),
+                    log) == 0);
+  CHECK(monitorRowsWithoutTime(resumed / "monitor.csv").size() == std::size_t(trials) + 1);
+  CHECK(monitorRowsWithoutTime(resumed / "monitor.csv") ==
+        monitorRowsWithoutTime(whole / "monitor.csv"));
+  CHECK(lines(resumed / "trials.csv") == lines(whole / "trials.csv"));
+}
+
+void checkResumeRepeats(const std::string& args, int trials, const fs::path& whole,
+                        const fs::path& resumed, const fs::path& log) {
+  checkResumeRepeats(args, trials, whole, resumed, log, [] {});
+}
+
 fs::path writeFile(const std::string& name, const std::string& text) {
   const fs::path p = fs::temp_directory_path() / (name + "-" + std::to_string(::getpid()) + ".csv");
   std::ofstream(p) << text;
@@ -582,14 +607,7 @@ TEST_CASE(
 
   // Resumed from its own folder (config.yaml read from there): the variant
   // is chosen again and the rows are the uninterrupted run's.
-  REQUIRE(runLogged("--trials 2 --checkpoint-every 2" + common + " --out " + resumed.string(),
-                    log) == 0);
-  REQUIRE(runLogged("--trials 4 --extend-trials --eval 0 --resume latest --out " + resumed.string(),
-                    log) == 0);
-  CHECK(monitorRowsWithoutTime(resumed / "monitor.csv").size() == 5);  // the header and 4 trials
-  CHECK(monitorRowsWithoutTime(resumed / "monitor.csv") ==
-        monitorRowsWithoutTime(whole / "monitor.csv"));
-  CHECK(lines(resumed / "trials.csv") == lines(whole / "trials.csv"));
+  checkResumeRepeats(common, 4, whole, resumed, log);
   // The 20-D program refuses the 22-D agent's checkpoint; with its config it replays.
   const std::string ckpt = (resumed / "checkpoints/checkpoint-0000000004.aegc").string();
   CHECK(runLogged("--replay " + ckpt + " --out " + (whole / "replay-20").string(), log) == 1);
@@ -629,13 +647,7 @@ TEST_CASE(
   CHECK(std::stod(first[first.size() - 3]) < 0.0);
   CHECK(cells(lines(whole / "steps-trial-00001.csv")[0]).back() == "waist_z");
 
-  REQUIRE(runLogged("--trials 2 --checkpoint-every 2" + common + " --out " + resumed.string(),
-                    log) == 0);
-  REQUIRE(runLogged("--trials 3 --extend-trials --eval 0 --resume latest --out " + resumed.string(),
-                    log) == 0);
-  CHECK(monitorRowsWithoutTime(resumed / "monitor.csv") ==
-        monitorRowsWithoutTime(whole / "monitor.csv"));
-  CHECK(lines(resumed / "trials.csv") == lines(whole / "trials.csv"));
+  checkResumeRepeats(common, 3, whole, resumed, log);
 
   std::ofstream(cfg / "both.yaml") << "task:\n  waist_z_action: true\n  observe_phase: true\n";
   const fs::path none = freshDir("z-none");
@@ -685,13 +697,9 @@ TEST_CASE(
   CHECK(YAML::LoadFile((off / "summary.json").string())["noise_trial_scale"].as<double>() == 1.0);
 
   // resumed at trial 2 after a killed run's line: settle-greedy.csv cut back and read
-  REQUIRE(runLogged("--trials 2 --seed 2 --eval 0 --checkpoint-every 2 --config " +
-                        (cfg / "on.yaml").string() + " --out " + resumed.string(),
-                    log) == 0);
-  std::ofstream(resumed / "settle-greedy.csv", std::ios::app) << "3,0\n";
-  REQUIRE(runLogged("--trials 4 --extend-trials --eval 0 --resume latest --out " + resumed.string(),
-                    log) == 0);
-  CHECK(monitorRowsWithoutTime(resumed / "monitor.csv") == a);
+  checkResumeRepeats(
+      " --seed 2 --eval 0 --config " + (cfg / "on.yaml").string(), 4, on, resumed, log,
+      [&] { std::ofstream(resumed / "settle-greedy.csv", std::ios::app) << "3,0\n"; });
   CHECK(lines(resumed / "settle-greedy.csv") == lines(on / "settle-greedy.csv"));
   for (const fs::path& p : {cfg, on, off, resumed, log}) fs::remove_all(p);
 }
