@@ -16,11 +16,12 @@
 // kept from passing the upright stance (hip <= 0, ankle <= -0.04 rad), and
 // low-pass Gaussian noise (Morimoto & Doya; sigma 0.3 pre-squash, tau
 // 0.1 s) scaled down where the critic's value is high
-// (value_scaled_low_pass_noise.hpp) and settled as the greedy controller
+// (value_scaled_low_pass_noise.hpp) and locked while the greedy controller
 // stands (success_settling.hpp: a greedy episode after every 25th trial,
-// the noise down to a tenth when the last 4 stood).
+// no noise while the last one stood).
 // presets/no-settling.yaml is the same without the settling: the paper's
-// learner exactly, as it keeps (or loses) its success by itself.
+// learner exactly, as it keeps (or loses) its success by itself;
+// presets/settle-soft.yaml settles the noise to a tenth instead of off.
 // presets/paper-model.yaml runs the plain model (the plant's servo gains,
 // feet drawn back, sigma 1.0 unscaled noise).
 // Task parameters and their readings: docs/standup.md.
@@ -60,11 +61,13 @@ struct StandUpSetup {
   StandUpTask::Params task = standUpExperimentParams();
   Noise::Params noise{
       .lowPass = {.sigma = 0.3, .tau = 0.1}, .v0 = -6.0, .v1 = -1.0, .minScale = 0.1};
-  /// Exploration that settles as the greedy controller succeeds
+  /// Exploration locked while the greedy controller succeeds
   /// (common/settling_run.hpp; ours, not the paper's): after every 25th
-  /// trial a greedy episode, and the noise scaled by 1 - 0.9 S / 4, S the
-  /// stands among the last 4 greedy episodes. floor 1 is off: the paper's method.
-  SettlingConfig settling{.settle = {.window = 4, .floor = 0.1}, .greedyEvery = 25};
+  /// trial a greedy episode; no noise while the last one stood, full noise
+  /// while it fell (window 1, floor 0). Eq. 4 learns from the noise, so a
+  /// controller that stands is no longer rewritten by its own exploration.
+  /// floor 1 is off: the paper's method.
+  SettlingConfig settling{.settle = {.window = 1, .floor = 0.0}, .greedyEvery = 25};
   /// Perturbed evaluation starts (--eval-perturbed; task.perturb_* keys).
   StandUpPerturbationParams perturbation;
   std::int64_t trajectoryEvery = 500;

@@ -1138,7 +1138,7 @@ TEST_CASE(
       "task:\n  start_angles: [0.0, 0.0, -0.04]\n  start_hip_x: 0.05\n"
       "  start_target_offset: [0, 0, 0]\n  trial_seconds: 0.4\n  balance_seconds: 0.2\n"
       "noise:\n  settle_window: 2\n  settle_greedy_every: 1\n";
-  std::ofstream(cfg / "on.yaml") << standing;
+  std::ofstream(cfg / "on.yaml") << standing << "  settle_floor: 0.1\n";
   std::ofstream(cfg / "off.yaml") << standing << "  settle_floor: 1\n";
   const std::string args = "--trials 4 --seed 2 --eval 0 --checkpoint-every 2";
   REQUIRE(run(args + " --config " + (cfg / "on.yaml").string() + " --out " + on.string()) == 0);
@@ -1157,18 +1157,18 @@ TEST_CASE(
   REQUIRE(run("--trials 2 --seed 2 --eval 0 --checkpoint-every 2 --config " +
               (cfg / "on.yaml").string() + " --out " + resumed.string()) == 0);
   std::ofstream(resumed / "settle-greedy.csv", std::ios::app) << "3,0\n";  // a killed run's line
-  REQUIRE(run("--trials 4 --extend-trials --eval 0 --config " +
-              (resumed / "config.yaml").string() + " --resume " +
-              (resumed / "checkpoints/checkpoint-0000000002.aegc").string() + " --out " +
-              resumed.string()) == 0);
+  REQUIRE(run("--trials 4 --extend-trials --eval 0 --config " + (resumed / "config.yaml").string() +
+              " --resume " + (resumed / "checkpoints/checkpoint-0000000002.aegc").string() +
+              " --out " + resumed.string()) == 0);
   CHECK(rowsWithoutTime(resumed / "monitor.csv") == a);
   CHECK(lines(resumed / "settle-greedy.csv") == lines(on / "settle-greedy.csv"));
 
-  // the program's defaults: a greedy episode after every 25th trial, window 4, floor 0.1
+  // the program's defaults: a greedy episode after every 25th trial, the noise off
+  // while the last one stood (window 1, floor 0)
   REQUIRE(run("--trials 1 --eval 0 --out " + defaults.string()) == 0);
   const YAML::Node c = YAML::LoadFile((defaults / "config.yaml").string());
-  CHECK(c["noise"]["settle_floor"].as<double>() == 0.1);
-  CHECK(c["noise"]["settle_window"].as<int>() == 4);
+  CHECK(c["noise"]["settle_floor"].as<double>() == 0.0);
+  CHECK(c["noise"]["settle_window"].as<int>() == 1);
   CHECK(c["noise"]["settle_greedy_every"].as<int>() == 25);
   for (const fs::path& d : {on, off, resumed, cfg, defaults}) fs::remove_all(d);
 }
