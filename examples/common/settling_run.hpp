@@ -23,15 +23,18 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "aegsbfn/io/monitor_reader.hpp"
 #include "aegsbfn/learning/success_settling.hpp"
 #include "aegsbfn/learning/task.hpp"
 #include "aegsbfn/learning/train.hpp"
+#include "common/number_parse.hpp"
 #include "common/parameter_table.hpp"
 #include "common/run_outputs.hpp"
 
@@ -138,12 +141,13 @@ class SettlingRun {
       ++line;
       if (row.empty()) continue;
       const std::size_t comma = row.find(',');
-      const std::string trial = row.substr(0, comma);
       const std::string flag = comma == std::string::npos ? "" : row.substr(comma + 1);
-      const bool number =
-          !trial.empty() && trial.find_first_not_of("0123456789") == std::string::npos;
-      if (number && std::stoull(trial) > done) break;  // after the checkpoint: cut
-      if (!number || (flag != "0" && flag != "1")) {
+      std::string why;
+      const std::optional<std::uint64_t> trial =
+          parseWholeNumber<std::uint64_t>(std::string_view(row).substr(0, comma), 0,
+                                          std::numeric_limits<std::uint64_t>::max(), why);
+      if (trial && *trial > done) break;  // after the checkpoint: cut
+      if (!trial || (flag != "0" && flag != "1")) {
         if (in.peek() == std::char_traits<char>::eof()) break;  // a line torn by a kill
         throw std::runtime_error(file.string() + ":" + std::to_string(line) +
                                  ": expected \"trial,0|1\", got '" + row + "'");

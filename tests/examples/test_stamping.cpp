@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -92,16 +93,16 @@ std::vector<std::string> monitorRowsWithoutTime(const fs::path& file) {
 }
 
 /// Runs 2 trials of `args` into `resumed` with a checkpoint at trial 2,
-/// calls `between` (e.g. to leave a killed run's line), resumes from the
-/// newest checkpoint up to `trials` and checks that monitor.csv (without
-/// its wall-clock column) and trials.csv are those of the uninterrupted
-/// run in `whole`.
-template <class Between>
+/// calls `between` if given (e.g. to leave a killed run's line), resumes
+/// from the newest checkpoint up to `trials` and checks that monitor.csv
+/// (without its wall-clock column) and trials.csv are those of the
+/// uninterrupted run in `whole`.
 void checkResumeRepeats(const std::string& args, int trials, const fs::path& whole,
-                        const fs::path& resumed, const fs::path& log, Between between) {
+                        const fs::path& resumed, const fs::path& log,
+                        const std::function<void()>& between = {}) {
   REQUIRE(runLogged("--trials 2 --checkpoint-every 2" + args + " --out " + resumed.string(), log) ==
           0);
-  between();
+  if (between) between();
   REQUIRE(runLogged("--trials " + std::to_string(trials) +
                         " --extend-trials --eval 0 --resume latest --out " + resumed.string(),
                     log) == 0);
@@ -109,11 +110,6 @@ void checkResumeRepeats(const std::string& args, int trials, const fs::path& who
   CHECK(monitorRowsWithoutTime(resumed / "monitor.csv") ==
         monitorRowsWithoutTime(whole / "monitor.csv"));
   CHECK(lines(resumed / "trials.csv") == lines(whole / "trials.csv"));
-}
-
-void checkResumeRepeats(const std::string& args, int trials, const fs::path& whole,
-                        const fs::path& resumed, const fs::path& log) {
-  checkResumeRepeats(args, trials, whole, resumed, log, [] {});
 }
 
 fs::path writeFile(const std::string& name, const std::string& text) {
