@@ -162,6 +162,9 @@ struct AgentConfig {
     t.add("agent.actor_lambda", &actor.lambda,
           "actor eligibility trace: decay gamma * actor_lambda per step (0: none, the paper's "
           "eq. 4; not in the paper)");
+    t.add("agent.actor_weight_bound", &actor.weightBound,
+          "bound B on the actor's weights: each update clips them to [-B, B], so the pre-squash "
+          "output stays within B (0: none, the paper's eq. 4; not in the paper)");
     t.add("agent.dt", &learner.dt,
           "control period in s (eq. 7), of the agent, its growth and its noise");
     t.add("agent.u_max", &actor.uMax,
@@ -276,6 +279,9 @@ AgentFor<Setup, AG, CG> makeAgent(const Setup& setup, const AgentConfig& c, std:
   if (!(c.learner.actor.lambda >= 0.0 && c.learner.actor.lambda <= 1.0))  // named by its key
     throw UsageError("agent.actor_lambda must be in [0, 1], got " +
                      std::to_string(c.learner.actor.lambda));
+  if (!(std::isfinite(c.learner.actor.weightBound) && c.learner.actor.weightBound >= 0.0))
+    throw UsageError("agent.actor_weight_bound must be finite and >= 0 (0: no bound), got " +
+                     std::to_string(c.learner.actor.weightBound));
   auto actorNet = detail::makeNetwork<typename Agent::ActorNetwork>(c.actorShape, c, "actor");
   auto criticNet = detail::makeNetwork<typename Agent::CriticNetwork>(c.criticShape, c, "critic");
   if constexpr (std::is_same_v<AG, NoGrowth>) {

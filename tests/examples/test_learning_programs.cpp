@@ -430,6 +430,10 @@ TEST_CASE("aegsbfn-pendulum: bad flags and configs exit non-zero and create no -
   CHECK_THAT(runOutput(exe, "--trials 2 --config " + cfg.string() + " --out " + out.string()),
              Catch::Contains("agent.actor_lambda"));
   CHECK_FALSE(fs::exists(out));
+  { std::ofstream(cfg) << "agent:\n  actor_weight_bound: -1\n"; }  // a bound must be >= 0
+  CHECK_THAT(runOutput(exe, "--trials 2 --config " + cfg.string() + " --out " + out.string()),
+             Catch::Contains("agent.actor_weight_bound must be finite and >= 0"));
+  CHECK_FALSE(fs::exists(out));
   { std::ofstream(cfg) << "agent:\n  gamma: 1.5\n"; }
   CHECK_THAT(runOutput(exe, "--trials 2 --config " + cfg.string() + " --out " + out.string()),
              Catch::Contains("gamma"));

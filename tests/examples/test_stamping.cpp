@@ -582,6 +582,50 @@ TEST_CASE("aegsbfn-stamping: the shipped presets load and run, with their keys i
   CHECK(n >= 2);
 }
 
+namespace {
+
+/// The largest |p(t+1) - p(t)| of a steps-trial-*.csv, m.
+double largestWaistStep(const fs::path& steps) {
+  const auto rows = lines(steps);
+  double largest = 0.0;
+  for (std::size_t k = 2; k < rows.size(); ++k)
+    largest = std::max(largest,
+                       std::abs(std::stod(cells(rows[k])[1]) - std::stod(cells(rows[k - 1])[1])));
+  return largest;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "aegsbfn-stamping: agent.actor_weight_bound reaches the actor: the greedy waist step stays "
+    "within u_max g(B)",
+    "[stamping]") {
+  // Seed 3 with the tracking reward: 12 learning trials, then a greedy replay
+  // of the last checkpoint (no noise: the waist step is u_max g(sum w b)).
+  // With B = 0.5 every step is within u_max g(0.5) = 2.5 mm * tanh(0.25);
+  // the same run without the bound steps further, so the bound is what holds.
+  const double limit = 0.0025 * std::tanh(0.25);
+  double largest[2];
+  for (int bounded = 0; bounded < 2; ++bounded) {
+    const fs::path out = freshDir("bound-" + std::to_string(bounded));
+    const fs::path cfg =
+        writeFile("bound", std::string("task:\n  reward_reference: template\n") +
+                               (bounded ? "agent:\n  actor_weight_bound: 0.5\n" : ""));
+    REQUIRE(run("--seed 3 --trials 12 --eval 0 --config " + cfg.string() + " --out " +
+                out.string()) == 0);
+    const int replay = run("--replay " + (out / "checkpoints/checkpoint-0000000012.aegc").string() +
+                           " --config " + cfg.string() + " --out " + (out / "replay").string());
+    CHECK((replay == 0 || replay == 3));  // 3: the replayed episode fell
+    largest[bounded] = largestWaistStep(out / "replay/steps-trial-00001.csv");
+    fs::remove_all(out);
+    fs::remove(cfg);
+  }
+  INFO("largest greedy waist step, m: without the bound " << largest[0] << ", with B = 0.5 "
+                                                          << largest[1]);
+  CHECK(largest[1] <= limit + 2e-6);  // p is written to the micrometre
+  CHECK(largest[0] > limit);
+}
+
 TEST_CASE(
     "aegsbfn-stamping: task.observe_phase runs the 22-D build, its resumed run repeats the "
     "uninterrupted one, and a 20-entry shape is refused",

@@ -1,6 +1,6 @@
 aegsbfn_add_test(test_learning
   SOURCES test_one_step.cpp test_nonfinite.cpp test_noise.cpp test_params.cpp test_train.cpp
-  test_actor_trace.cpp test_success_settling.cpp)
+  test_actor_trace.cpp test_actor_weight_bound.cpp test_success_settling.cpp)
 
 # act + learn must not touch the heap on fixed dimensions: Eigen's
 # EIGEN_RUNTIME_NO_MALLOC check (made to throw here) plus a counting global

@@ -15,6 +15,13 @@
 //   w_ij  <- w_ij + alpha delta(t) e_ij
 // so a TD error is also credited to the noise of earlier steps.
 //
+// Opt-in (weightBound B > 0; default 0: no bound): after each update every
+// w_ij is clipped to [-B, B]. The b_i are positive and sum to 1, so the
+// pre-squash sum_i w_ij b_i then stays within [-B, B] everywhere, and the
+// greedy action within u_max g(B): the squash never reaches its flat tails,
+// where g' ~ 0 and the noise can no longer change the action (eq. 4 then
+// has no signal with which to undo a weight that drove it there).
+//
 // The noise n(t) is given by the caller (the agent draws it from its
 // NoisePolicy); the update correlates it with the TD error: noise that led
 // to a better-than-expected outcome is built into the weights. The growth
@@ -49,6 +56,11 @@ struct GullapalliParams {
   /// decays by gamma * lambda per step; 0 (default): no trace, eq. 4 as the
   /// paper has it.
   double lambda = 0.0;
+  /// Opt-in bound on the actor's weights (not in the paper), >= 0 and
+  /// finite: each update clips every w_ij to [-weightBound, weightBound],
+  /// which bounds the pre-squash output sum_i w_ij b_i by the same value;
+  /// 0 (default): no bound, eq. 4 as the paper has it.
+  double weightBound = 0.0;
 
   /// @param actionDim the actor's number of outputs.
   /// @param gamma the learner's discount (the trace decays by gamma * lambda < 1).
@@ -58,6 +70,8 @@ struct GullapalliParams {
     else if (lambda > 0.0 && !(gamma * lambda < 1.0))
       problems.add("the actor trace decay gamma * lambda must be < 1, got ", gamma * lambda);
     problems.requireNonNegative("alpha", alpha);
+    if (!(std::isfinite(weightBound) && weightBound >= 0.0))
+      problems.add("actor weightBound must be finite and >= 0 (0: no bound), got ", weightBound);
     if (uMax.size() != 1 && Index(uMax.size()) != actionDim)
       problems.add("uMax must have 1 or ", actionDim, " (action dimension) entries, got ",
                    uMax.size());
@@ -147,7 +161,8 @@ class GullapalliActor {
   }
 
   /// eq. 4 with the basis and noise of the last act() (with a trace: the
-  /// trace gets n b first, then w += alpha delta e).
+  /// trace gets n b first, then w += alpha delta e); with a weight bound B,
+  /// then w <- clip(w, -B, B).
   /// @param delta a finite TD error.
   void update(Scalar delta) {
     AEGSBFN_ASSERT(std::isfinite(double(delta)), "GullapalliActor::update: non-finite delta");
@@ -161,9 +176,13 @@ class GullapalliActor {
         e.col(j) = decay * e.col(j) + noise_(j) * ws_.basis();
         w.col(j) += rate * e.col(j);
       }
-      return;
+    } else {
+      for (Index j = 0; j < w.cols(); ++j) w.col(j) += (rate * noise_(j)) * ws_.basis();
     }
-    for (Index j = 0; j < w.cols(); ++j) w.col(j) += (rate * noise_(j)) * ws_.basis();
+    if (params_.weightBound > 0.0) {
+      const Scalar bound = Scalar(params_.weightBound);
+      w = w.cwiseMax(-bound).cwiseMin(bound);
+    }
   }
 
   /// h(t) = max_j |delta n_j(t)|.
