@@ -56,8 +56,13 @@ TEMPLATE_TEST_CASE("act + learn with 72 fixed units allocate nothing", "[learnin
                    WhiteGaussianNoise, ValueScaledNoise, LowPassNoise, NoNoise) {
   using Agent = ActorCritic<8, 3, NoGrowth, NoGrowth, TestType>;
   const auto shape = ShapeMatrix<8>::diagonal(paperShape);
-  Agent agent(ActorCriticParams{}, typename Agent::ActorNetwork(shape, 3),
-              typename Agent::CriticNetwork(shape), {}, {}, {}, RandomStream(1));
+  ActorCriticParams params;
+  SECTION("eq. 4") {}
+  SECTION("eq. 4 and the clip of the opt-in actor weight bound") {
+    params.actor.weightBound = 0.05;
+  }
+  Agent agent(params, typename Agent::ActorNetwork(shape, 3), typename Agent::CriticNetwork(shape),
+              {}, {}, {}, RandomStream(1));
   RandomStream rng(aegsbfn::test::testSeed(31));
   placeUnits(agent, 72, rng);
   Vector<double, 8> s = Vector<double, 8>::Zero(), next;
@@ -76,6 +81,8 @@ TEMPLATE_TEST_CASE("act + learn with 72 fixed units allocate nothing", "[learnin
     }
   }
   REQUIRE(agent.counters().steps == 900);
+  if (params.actor.weightBound > 0.0)
+    CHECK(agent.actorNetwork().weightMatrix().cwiseAbs().maxCoeff() <= params.actor.weightBound);
 }
 
 TEST_CASE("act + learn with AE-GSBFN growth allocate nothing within the reserved capacity",
