@@ -18,9 +18,10 @@
 // Opt-in (weightBound B > 0; default 0: no bound): after each update every
 // w_ij is clipped to [-B, B]. The b_i are positive and sum to 1, so the
 // pre-squash sum_i w_ij b_i then stays within [-B, B] everywhere, and the
-// greedy action within u_max g(B): the squash never reaches its flat tails,
-// where g' ~ 0 and the noise can no longer change the action (eq. 4 then
-// has no signal with which to undo a weight that drove it there).
+// greedy action within u_max g(B), and g' >= g'(B): a small B keeps the
+// output out of the squash's flat tails, where g' ~ 0 and the noise can no
+// longer change the action (eq. 4 then has no signal with which to undo a
+// weight that drove it there).
 //
 // The noise n(t) is given by the caller (the agent draws it from its
 // NoisePolicy); the update correlates it with the TD error: noise that led
