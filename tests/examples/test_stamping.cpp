@@ -24,6 +24,7 @@
 #include "preset_test_support.hpp"
 #include "stamping/stamping_gait.hpp"
 #include "stamping/stamping_task.hpp"
+#include "tools/steps_log.hpp"
 
 namespace fs = std::filesystem;
 using namespace aegsbfn;
@@ -586,11 +587,10 @@ namespace {
 
 /// The largest |p(t+1) - p(t)| of a steps-trial-*.csv, m.
 double largestWaistStep(const fs::path& steps) {
-  const auto rows = lines(steps);
+  const aegsbfn::tools::StepsLog log(steps.string());
+  const std::vector<double>& p = log.p();
   double largest = 0.0;
-  for (std::size_t k = 2; k < rows.size(); ++k)
-    largest = std::max(largest,
-                       std::abs(std::stod(cells(rows[k])[1]) - std::stod(cells(rows[k - 1])[1])));
+  for (std::size_t k = 1; k < p.size(); ++k) largest = std::max(largest, std::abs(p[k] - p[k - 1]));
   return largest;
 }
 
