@@ -23,6 +23,9 @@
 //         // instead of training: a value is the exit status, nothing is trained
 //     void afterTrial(Agent&, TaskType&, const TrialStats&,
 //         const std::optional<std::filesystem::path>& out);  // e.g. trajectories
+//     bool learningDone() const;               // a stop rule (e.g. run.stop_when_kept):
+//         // true after a trial ends learning there; asked after every trial and
+//         // once before training (a resumed run that had stopped learns no more)
 //     void addSummary(JsonObject&, const TaskType&);        // extra summary keys
 //     void addEvaluation(JsonObject&, Agent&);               // extra evaluation after learning
 //     std::vector<std::string> modelFiles() const;          // files of the run identity
@@ -676,13 +679,15 @@ template <class Setup, class Agent>
 JsonObject runSummary(Setup& setup, Agent& agent, typename Setup::TaskType& task,
                       const std::string& taskName, const RunConfig& run, const SuccessTally& tally,
                       const EvaluationLog& evaluations, const EvalResult& eval,
-                      const RunnerCounters& own, double wall) {
+                      const RunnerCounters& own, double wall,
+                      std::optional<unsigned long long> stoppedAt) {
   JsonObject summary;
   summary.add("program", Setup::program)
       .add("task", taskName)
       .add("growth", run.growth)
       .add("seed", static_cast<unsigned long long>(run.seed))
       .add("trials", static_cast<long long>(agent.counters().trials))
+      .add("stopped_at_trial", stoppedAt)
       .add("steps", static_cast<unsigned long long>(agent.counters().steps))
       .add("first_success_trial",
            tally.first ? std::optional<unsigned long long>(*tally.first) : std::nullopt)
@@ -802,6 +807,12 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
       checkpoints->saveBest(checkpointBytes());
     if (outDir) writeTextAtomically(out / "evaluations.csv", evaluations.text);
   };
+  auto learningDone = [&] {
+    if constexpr (requires { setup.learningDone(); })
+      return bool(setup.learningDone());
+    else
+      return false;
+  };
   auto onTrial = [&](const TrialStats& s) {
     const bool ok = s.success.value_or(false);
     tally.add(ok, s.trial + 1);
@@ -820,17 +831,23 @@ int runWith(Setup& setup, const ParameterTable& table, const RunConfig& run,
       evaluateNow(s.trial + 1);
     display.update(std::int64_t(s.trial), s.trialReturn, ok, s.actorUnits, s.criticUnits,
                    elapsed());
+    return !learningDone();  // false: train() ends after this trial
   };
   TrainOptions options;
-  options.trials = std::max<std::int64_t>(0, run.trials - std::int64_t(done));
+  options.trials = learningDone() ? 0 : std::max<std::int64_t>(0, run.trials - std::int64_t(done));
   options.seed = run.seed;
   train(agent, task, options, onTrial);
   saveCheckpoint();
   const EvalResult eval = evaluateGreedy(agent, task, run.evalEpisodes, run.seed);
   const double wall = elapsed();
 
+  const std::uint64_t learned = agent.counters().trials;
+  const std::optional<unsigned long long> stoppedAt =
+      learningDone() && std::int64_t(learned) < run.trials
+          ? std::optional<unsigned long long>(learned)
+          : std::nullopt;
   const JsonObject summary =
-      runSummary(setup, agent, task, taskName, run, tally, evaluations, eval, own, wall);
+      runSummary(setup, agent, task, taskName, run, tally, evaluations, eval, own, wall, stoppedAt);
   if (outDir) writeTextAtomically(out / "summary.json", summary.text());
   std::cout << summary.text();
   return 0;

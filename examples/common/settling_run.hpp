@@ -13,6 +13,14 @@
 // Either way the resumed run sets the same noise scale and repeats the
 // uninterrupted run's trials.
 //
+// The stop rule (run.stop_when_kept K, ours, not the paper's): with greedy
+// gating, learning ends after the trial whose greedy episode is the K-th
+// success in a row (kept()). A controller the lock has kept for K checks
+// only stands in for itself in the trials after them (no noise, so eq. 4
+// does not move the actor), so these trials cost time and can only lose
+// it (an AE-GSBFN elimination changes the actor). The run of successes is
+// rebuilt from settle-greedy.csv on a resume.
+//
 // A program holds one SettlingRun, calls begin() in beforeTraining (after
 // a resume has restored the agent) and afterTrial() after each learning
 // trial; its agent's noise must have setTrialScale (ValueScaledLowPassNoise).
@@ -46,6 +54,9 @@ struct SettlingConfig {
   /// 0: the settling counts the learning trials' successes; N: it counts a
   /// greedy episode's after every N trials (logged in settle-greedy.csv).
   std::int64_t greedyEvery = 0;
+  /// run.stop_when_kept: learning ends once this many greedy episodes in a
+  /// row succeeded (0: the run learns its run.trials).
+  std::int64_t stopWhenKept = 0;
 
   void declare(ParameterTable& t) {
     t.add("noise.settle_floor", &settle.floor,
@@ -56,7 +67,11 @@ struct SettlingConfig {
     t.add("noise.settle_greedy_every", &greedyEvery,
           "success settling: 0 counts the learning trials' successes; N counts a greedy "
           "episode's after every N trials");
+    t.add("run.stop_when_kept", &stopWhenKept,
+          "end learning once this many greedy settling episodes in a row succeeded (0: learn "
+          "run.trials; needs noise.settle_greedy_every > 0; not in the paper)");
     t.atLeast("noise.settle_greedy_every", 0);
+    t.atLeast("run.stop_when_kept", 0);
   }
 
   /// Throws std::invalid_argument listing the settling's problems.
@@ -64,6 +79,14 @@ struct SettlingConfig {
     if (greedyEvery < 0)
       throw std::invalid_argument("noise.settle_greedy_every must be >= 0, got " +
                                   std::to_string(greedyEvery));
+    if (stopWhenKept < 0)
+      throw std::invalid_argument("run.stop_when_kept must be >= 0 (0: never stop early), got " +
+                                  std::to_string(stopWhenKept));
+    if (stopWhenKept > 0 && (greedyEvery == 0 || !enabled()))
+      throw std::invalid_argument(
+          "run.stop_when_kept = " + std::to_string(stopWhenKept) +
+          " counts the greedy settling episodes: it needs noise.settle_greedy_every > 0 and "
+          "noise.settle_floor < 1 (or run.stop_when_kept: 0)");
     (void)SuccessSettling(settle);
   }
 
@@ -85,6 +108,7 @@ class SettlingRun {
              const std::optional<std::filesystem::path>& out) {
     config.validate();
     config_ = config;
+    keptEpisodes_ = 0;
     if (!config.enabled()) return;
     settling_.emplace(config.settle);
     const std::uint64_t done = agent.counters().trials;
@@ -114,6 +138,7 @@ class SettlingRun {
       agent.noise().setTrialScale(settling_->scale());
     } else if (const std::optional<bool> ok = settleOnGreedyEpisode(*settling_, agent, task, trial,
                                                                     config_.greedyEvery, seed)) {
+      keptEpisodes_ = *ok ? keptEpisodes_ + 1 : 0;
       if (log_) {
         *log_ << trial << ',' << (*ok ? 1 : 0) << std::endl;
         if (!*log_) throw std::runtime_error(std::string("cannot write ") + kLogFile);
@@ -124,6 +149,20 @@ class SettlingRun {
   /// The noise's trial scale m now (1 when off).
   [[nodiscard]] double scale() const noexcept { return settling_ ? settling_->scale() : 1.0; }
   [[nodiscard]] bool enabled() const noexcept { return settling_.has_value(); }
+  /// Greedy episodes in a row that succeeded, up to the last one run.
+  [[nodiscard]] std::int64_t keptEpisodes() const noexcept { return keptEpisodes_; }
+  /// The stop rule holds: run.stop_when_kept > 0 greedy episodes in a row succeeded.
+  [[nodiscard]] bool kept() const noexcept {
+    return config_.stopWhenKept > 0 && keptEpisodes_ >= config_.stopWhenKept;
+  }
+  /// Learning trial `trial` (from 1, not yet passed to afterTrial) may be the
+  /// run's last: its greedy episode, if it succeeds, makes kept() true. For
+  /// the logs a program writes after the last trial.
+  [[nodiscard]] bool mayStopAfter(std::uint64_t trial) const noexcept {
+    return settling_ && config_.stopWhenKept > 0 && config_.greedyEvery > 0 &&
+           trial % std::uint64_t(config_.greedyEvery) == 0 &&
+           keptEpisodes_ + 1 >= config_.stopWhenKept;
+  }
 
  private:
   void replayMonitor(const std::filesystem::path& file, std::uint64_t done) {
@@ -153,6 +192,7 @@ class SettlingRun {
                                  ": expected \"trial,0|1\", got '" + row + "'");
       }
       settling_->record(flag == "1");
+      keptEpisodes_ = flag == "1" ? keptEpisodes_ + 1 : 0;
       kept += row + '\n';
     }
     in.close();
@@ -162,6 +202,7 @@ class SettlingRun {
   SettlingConfig config_;
   std::optional<SuccessSettling> settling_;
   std::optional<std::ofstream> log_;
+  std::int64_t keptEpisodes_ = 0;
 };
 
 }  // namespace aegsbfn::examples

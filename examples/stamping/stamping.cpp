@@ -347,6 +347,9 @@ struct BasicStampingSetup : StampingVariant<Task> {
     return t.success() ? 0 : 3;
   }
 
+  /// The stop rule (run.stop_when_kept, common/settling_run.hpp).
+  [[nodiscard]] bool learningDone() const noexcept { return settlingRun.kept(); }
+
   template <class Agent>
   void afterTrial(Agent& a, Task& t, const aegsbfn::TrialStats& s,
                   const std::optional<std::filesystem::path>& out) {
@@ -355,7 +358,8 @@ struct BasicStampingSetup : StampingVariant<Task> {
     if (out) {
       if (trialsCsv) trialsCsv->append(trialRow(trial, t));
       const bool every = logEvery > 0 && trial % std::uint64_t(logEvery) == 0;
-      if (every || trial == 1 || std::int64_t(trial) == run.trials) {
+      const bool last = std::int64_t(trial) == run.trials || settlingRun.mayStopAfter(trial);
+      if (every || trial == 1 || last) {
         writeStepLog(*out / numbered("steps", trial), t);
         t.recording()->writeCsv((*out / numbered("trajectory", trial)).string());
       }

@@ -132,6 +132,9 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
     return t.success() ? 0 : 3;
   }
 
+  /// The stop rule (run.stop_when_kept, common/settling_run.hpp).
+  [[nodiscard]] bool learningDone() const noexcept { return settlingRun.kept(); }
+
   template <class Agent>
   void afterTrial(Agent& a, StandUpTask& t, const aegsbfn::TrialStats& s,
                   const std::optional<std::filesystem::path>& out) {
@@ -144,7 +147,7 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
         writeTrialRow(trial, t, w.size() > 0 ? double(w.cwiseAbs().maxCoeff()) : 0.0);
       }
       const bool every = trajectoryEvery > 0 && trial % std::uint64_t(trajectoryEvery) == 0;
-      const bool last = std::int64_t(trial) == run.trials;
+      const bool last = std::int64_t(trial) == run.trials || settlingRun.mayStopAfter(trial);
       if (first || every || last || trial == 1)
         t.recording()->writeCsv((*out / trajectoryName(trial)).string());
     }

@@ -9,9 +9,13 @@
 // the last 100 trials, how many runs' final greedy controller succeeded in
 // every evaluation episode (summary.json eval_successes of eval_episodes)
 // and the perturbed-start success rate (perturbed_eval_*, mean +- sd and
-// runs at >= 90 %); per pair of methods of a task, the seed-by-seed
-// comparison of their units (docs/plotting.md). Writes OUT (JSON) and OUT
-// with extension .txt (the same as a table), and prints the table.
+// runs at >= 90 %), how many runs the stop rule run.stop_when_kept ended
+// early (summary.json stopped_at_trial) and the median/min/max trial they
+// stopped at; per pair of methods of a task, the seed-by-seed comparison of
+// their units (docs/plotting.md). At --units-at a run stopped before that
+// trial counts with its last row (its learner is frozen); a run that has
+// not reached it otherwise is left out. Writes OUT (JSON) and OUT with
+// extension .txt (the same as a table), and prints the table.
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -42,7 +46,7 @@ int main(int argc, char** argv) try {
   aegsbfn::examples::addWholeNumberOption(
       app, "--units-at", unitsAt,
       "also report the actor and critic units at this trial (the paper's Fig. 9 compares them "
-      "at trial 2922)",
+      "at trial 2922); a run stopped earlier by run.stop_when_kept counts with its last units",
       1L);
   try {
     app.parse(argc, argv);

@@ -6,7 +6,12 @@
 // Each function takes the runs of one task and returns the plot, or
 // std::nullopt when there is nothing to draw, with the reason in `why`.
 // Curves over seeds follow seed_band.hpp (mean +- sample sd, row by row
-// over the trials every run of the method has). A curve longer than
+// over the trials every run of the method has). A run that the stop rule
+// run.stop_when_kept ended (RunFolder::stoppedAtTrial) has a frozen
+// learner: its plotted series (units, or the moving mean of success, return
+// or length) is carried forward with its last value to the longest run, and
+// the note says so; a shorter run without a stop (still going) cuts the
+// curve at its length. A curve longer than
 // maxPoints (>= 2) is thinned to every k-th trial, k = ceil((n - 1) /
 // (maxPoints - 1)), the last trial always kept.
 //
@@ -105,14 +110,16 @@ std::optional<SvgPlot> bandFigure(const std::vector<const RunFolder*>& runs, Svg
   std::size_t colour = 0;
   for (const auto& [method, group] : byMethod(runs)) {
     std::vector<std::vector<double>> series;
+    std::vector<bool> carry;
     std::vector<double> x;
     for (const RunFolder* r : group) {
       if (r->trial.empty()) continue;
       series.push_back(perRun(*r));
+      carry.push_back(r->stoppedAtTrial.has_value());
       if (r->trial.size() > x.size()) x.assign(r->trial.begin(), r->trial.end());
     }
     const std::size_t c = colour++;
-    const SeedBand b = SeedBand::over(x, series);
+    const SeedBand b = SeedBand::over(x, series, carry);
     if (b.x.empty()) continue;
     SvgSeries s;
     s.label = methodLabel(method);
@@ -124,6 +131,9 @@ std::optional<SvgPlot> bandFigure(const std::vector<const RunFolder*>& runs, Svg
       s.upper.push_back(b.mean[i] + b.sd[i]);
     }
     note += concat(" ", s.label, " ", b.seeds, " seeds, ", b.x.size(), " trials");
+    if (b.carried)
+      note += concat(" (", b.carried, b.carried == 1 ? " run" : " runs",
+                     " stopped by run.stop_when_kept carried forward)");
     if (b.truncatedFrom) note += concat(" (cut from ", b.truncatedFrom, " to the shortest run)");
     note += ";";
     plot.add(std::move(s));
@@ -153,7 +163,12 @@ std::optional<SvgPlot> bandFigure(const std::vector<const RunFolder*>& runs, Svg
       runs, o, fo, [&](const RunFolder& r) { return actor ? r.actorUnits : r.criticUnits; }, why);
 }
 
-/// Success rate over a moving window of trials vs trial.
+/// Success rate over a moving window of trials vs trial. A stopped run is
+/// carried forward with its last moving-mean value, not with made-up 0/1
+/// outcomes: the frozen controller goes on at the success rate its last
+/// window of learning trials measured (padding the raw outcomes with the
+/// last trial's would invent `window` trials of one outcome and move the
+/// curve to 0 or 1, beyond any rate the monitor recorded).
 [[nodiscard]] inline std::optional<SvgPlot> successRateFigure(
     const std::vector<const RunFolder*>& runs, const FigureOptions& fo, std::string& why) {
   SvgPlot::Options o;

@@ -7,13 +7,18 @@
 // Per run, from monitor.csv: the first trial with success = 1, the number of
 // successful trials, the actor and critic unit counts of the last row (and,
 // if asked, of a given trial), and the success rate over the last
-// min(100, trials) rows. Per method: the number of seeds, how many had a
+// min(100, trials) rows. A run that the stop rule run.stop_when_kept ended
+// (RunFolder::stoppedAtTrial) before the asked trial has a frozen learner,
+// so its last row stands for that trial; a run that merely has not reached
+// it is left out. Per method: the number of seeds, how many had a
 // success, median/min/max of the first successful trial over the seeds that
 // had one, its median over all seeds (a seed without a success counts as
 // later than any trial), and mean +- sd (seed_band.hpp conventions) of the
 // rest over the seeds with at least one trial. From summary.json: how many
 // runs' final greedy controller stood in every evaluation episode, and the
-// perturbed-start success rate (mean +- sd, and runs at >= 90 %).
+// perturbed-start success rate (mean +- sd, and runs at >= 90 %); how many
+// runs the stop rule ended and the median/min/max of the trial they stopped
+// at.
 //
 // PairedComparison compares two methods of a task seed by seed (the seeds
 // both have, with at least one trial each): on how many seeds the first
@@ -60,8 +65,11 @@ struct MethodSummary {
   MeanSd actorUnits;
   MeanSd criticUnits;
   std::optional<long> unitsAtTrial;  ///< the trial of actorUnitsAt / criticUnitsAt, if asked
-  MeanSd actorUnitsAt;               ///< over the runs that reached unitsAtTrial
+  /// Over the runs that reached unitsAtTrial or stopped (stoppedAtTrial)
+  /// before it, the latter with their last row's units.
+  MeanSd actorUnitsAt;
   MeanSd criticUnitsAt;
+  std::size_t unitsAtStoppedBefore = 0;  ///< runs of actorUnitsAt that stopped before unitsAtTrial
   MeanSd successRateLast100;
   /// Runs whose success rate over the last window is at least 0.5 (the
   /// stamping's "completes the full trial in half of its last 100 trials").
@@ -86,6 +94,13 @@ struct MethodSummary {
   /// reach 90 %.
   MeanSd perturbedSuccessRate;
   std::size_t perturbedAtLeast90 = 0;
+  /// Runs that the stop rule run.stop_when_kept ended before run.trials
+  /// (summary.json stopped_at_trial), and the median/min/max of the trial
+  /// they stopped at (NaN without one).
+  std::size_t stoppedWhenKept = 0;
+  double stoppedAtMedian = std::numeric_limits<double>::quiet_NaN();
+  double stoppedAtMin = std::numeric_limits<double>::quiet_NaN();
+  double stoppedAtMax = std::numeric_limits<double>::quiet_NaN();
 };
 
 namespace detail {
@@ -115,8 +130,9 @@ namespace detail {
 
 /// Groups runs by (task, method), in the order of findRunFolders().
 /// @param lastWindow   trials at the end of each run for the success rate
-/// @param unitsAtTrial if given, also the units at this trial (runs that
-///                     did not reach it are left out of that mean)
+/// @param unitsAtTrial if given, also the units at this trial (a run that
+///                     stopped before it counts with its last row; other
+///                     runs that did not reach it are left out of that mean)
 [[nodiscard]] inline std::vector<MethodSummary> summarizeMethods(
     const std::vector<RunFolder>& runs, std::size_t lastWindow = 100,
     std::optional<long> unitsAtTrial = std::nullopt) {
@@ -129,10 +145,11 @@ namespace detail {
     s.label = methodLabel(s.method);
     s.unitsAtTrial = unitsAtTrial;
     std::vector<double> first, firstAll, trials, wins, actor, critic, actorAt, criticAt, rate, eval,
-        perturbed, length;
+        perturbed, length, stoppedAt;
     for (const RunFolder* r : groups[g]) {
       ++s.runs;
       if (r->seed) s.seeds.push_back(*r->seed);
+      if (r->stoppedAtTrial) stoppedAt.push_back(static_cast<double>(*r->stoppedAtTrial));
       if (r->evalMeanReturn) eval.push_back(*r->evalMeanReturn);
       if (r->evalEpisodes && *r->evalEpisodes > 0 && r->evalSuccesses) {
         ++s.finalGreedyRuns;
@@ -160,12 +177,17 @@ namespace detail {
       wins.push_back(static_cast<double>(std::count(r->success.begin(), r->success.end(), 1)));
       actor.push_back(r->actorUnits.back());
       critic.push_back(r->criticUnits.back());
-      if (unitsAtTrial)
+      if (unitsAtTrial && r->stoppedAtTrial && *r->stoppedAtTrial < *unitsAtTrial) {
+        actorAt.push_back(r->actorUnits.back());  // the learner is frozen from the stop on
+        criticAt.push_back(r->criticUnits.back());
+        ++s.unitsAtStoppedBefore;
+      } else if (unitsAtTrial) {
         for (std::size_t i = 0; i < r->trial.size(); ++i)
           if (r->trial[i] == *unitsAtTrial) {
             actorAt.push_back(r->actorUnits[i]);
             criticAt.push_back(r->criticUnits[i]);
           }
+      }
       const std::size_t n = r->success.size(), w = std::min(lastWindow, n);
       double hits = 0, steps = 0;
       for (std::size_t i = n - w; i < n; ++i) {
@@ -192,6 +214,12 @@ namespace detail {
     s.lengthLast100 = meanSd(length);
     s.evalMeanReturn = meanSd(eval);
     s.perturbedSuccessRate = meanSd(perturbed);
+    s.stoppedWhenKept = stoppedAt.size();
+    if (!stoppedAt.empty()) {
+      s.stoppedAtMedian = median(stoppedAt);
+      s.stoppedAtMin = *std::min_element(stoppedAt.begin(), stoppedAt.end());
+      s.stoppedAtMax = *std::max_element(stoppedAt.begin(), stoppedAt.end());
+    }
   }
   return out;
 }
@@ -304,7 +332,8 @@ namespace detail {
     if (s.unitsAtTrial)
       o << "      \"units_at_trial\": {\"trial\": " << *s.unitsAtTrial
         << ", \"actor\": " << jsonMeanSd(s.actorUnitsAt)
-        << ", \"critic\": " << jsonMeanSd(s.criticUnitsAt) << "},\n";
+        << ", \"critic\": " << jsonMeanSd(s.criticUnitsAt)
+        << ", \"runs_stopped_before\": " << s.unitsAtStoppedBefore << "},\n";
     o << "      \"actor_units_last\": " << jsonMeanSd(s.actorUnits) << ",\n";
     o << "      \"critic_units_last\": " << jsonMeanSd(s.criticUnits) << ",\n";
     o << "      \"success_rate_last_100\": " << jsonMeanSd(s.successRateLast100) << ",\n";
@@ -316,7 +345,15 @@ namespace detail {
     o << "      \"best_greedy\": {\"succeeds\": " << s.bestGreedySucceeds
       << ", \"runs\": " << s.bestGreedyRuns << "},\n";
     o << "      \"perturbed_success_rate\": " << jsonMeanSd(s.perturbedSuccessRate)
-      << ", \"perturbed_at_least_90\": " << s.perturbedAtLeast90 << "\n";
+      << ", \"perturbed_at_least_90\": " << s.perturbedAtLeast90 << ",\n";
+    o << "      \"runs_stopped_when_kept\": " << s.stoppedWhenKept << ",\n";
+    o << "      \"stopped_at_trial\": ";
+    if (s.stoppedWhenKept == 0)
+      o << "null\n";
+    else
+      o << "{\"median\": " << jsonNumber(s.stoppedAtMedian)
+        << ", \"min\": " << jsonNumber(s.stoppedAtMin)
+        << ", \"max\": " << jsonNumber(s.stoppedAtMax) << "}\n";
     o << "    }";
   }
   o << "\n  ],\n  \"paired\": [";
@@ -338,8 +375,9 @@ namespace detail {
 
 /// The aggregate as a fixed-width text table, one row per (task, method),
 /// followed by a line per method for the numbers that do not fit (first
-/// success over all seeds, successful trials, units at the asked trial) and
-/// a line per paired comparison.
+/// success over all seeds, successful trials, runs stopped by
+/// run.stop_when_kept, units at the asked trial) and a line per paired
+/// comparison.
 [[nodiscard]] inline std::string summaryTable(const std::vector<MethodSummary>& all,
                                               const std::vector<PairedComparison>& pairs = {}) {
   using detail::fixed;
@@ -379,9 +417,17 @@ namespace detail {
     if (s.perturbedSuccessRate.n > 0)
       o << "; perturbed starts stood " << fixedMeanSd(s.perturbedSuccessRate, 3) << " ("
         << s.perturbedSuccessRate.n << " runs, " << s.perturbedAtLeast90 << " at >= 0.9)";
-    if (s.unitsAtTrial)
-      o << "; at trial " << *s.unitsAtTrial << " (" << s.actorUnitsAt.n << " runs) actor units "
-        << fixedMeanSd(s.actorUnitsAt, 2) << ", critic units " << fixedMeanSd(s.criticUnitsAt, 2);
+    if (s.stoppedWhenKept > 0)
+      o << "; " << s.stoppedWhenKept << " runs stopped by run.stop_when_kept, at trial median / "
+        << "min / max " << fixed(s.stoppedAtMedian, 1) << " / " << fixed(s.stoppedAtMin, 0) << " / "
+        << fixed(s.stoppedAtMax, 0);
+    if (s.unitsAtTrial) {
+      o << "; at trial " << *s.unitsAtTrial << " (" << s.actorUnitsAt.n << " runs";
+      if (s.unitsAtStoppedBefore > 0)
+        o << ", " << s.unitsAtStoppedBefore << " of them stopped earlier, with their last units";
+      o << ") actor units " << fixedMeanSd(s.actorUnitsAt, 2) << ", critic units "
+        << fixedMeanSd(s.criticUnitsAt, 2);
+    }
     o << "\n";
   }
   for (const PairedComparison& c : pairs)

@@ -2,10 +2,12 @@
 // (docs/plotting.md). From run folders: actor/critic units vs trial, mean +-
 // sd over seeds per method (the paper's Fig. 9); success rate, return and
 // trial length vs trial (Fig. 14); chest height over time in successful
-// trials (Figs. 10-11). From a trajectory CSV: stick-figure snapshots, side
-// view of the sagittal stand-up (Fig. 7) or front view of the 3-D stamping
-// (Fig. 13). From a stamping steps CSV: p(t) with its dominant period
-// (Fig. 15), the right hip roll (Fig. 16) and the idle foot's clearance.
+// trials (Figs. 10-11); a run that run.stop_when_kept ended early is
+// carried forward with its last value in the curves over seeds. From a
+// trajectory CSV: stick-figure snapshots, side view of the sagittal
+// stand-up (Fig. 7) or front view of the 3-D stamping (Fig. 13). From a
+// stamping steps CSV: p(t) with its dominant period (Fig. 15), the right
+// hip roll (Fig. 16) and the idle foot's clearance.
 // Every input is read and every figure built before any file is written, so
 // bad input writes nothing. A figure without input data is skipped with a
 // note.

@@ -14,6 +14,14 @@
 // grand-parent folder). So runs made one per job on a cluster can be read
 // from the folders alone, finished or not.
 //
+// summary.json's stopped_at_trial (a whole number, the last trial learned)
+// marks a run that the stop rule run.stop_when_kept ended before its
+// run.trials: the learner is frozen from that trial on, so the tools count
+// its last row for every later trial. Absent (older folders) or null (the
+// run went its full length) it is empty; a value that is not a whole number
+// >= 0, or is not the last trial of monitor.csv, is an error naming
+// summary.json.
+//
 // Thread safety: plain data; the functions are reentrant.
 #pragma once
 
@@ -52,6 +60,10 @@ struct RunFolder {
   /// best_eval_success_rate: the success rate of the best greedy evaluation
   /// during learning (--eval-every; absent or null without one).
   std::optional<double> bestEvalSuccessRate;
+  /// stopped_at_trial of summary.json: the last trial learned when the stop
+  /// rule run.stop_when_kept ended the run early (then the last of `trial`);
+  /// empty when absent or null.
+  std::optional<long> stoppedAtTrial;
   std::vector<std::filesystem::path> trajectories;  ///< trajectory*.csv, replay*.csv, sorted
 
   /// First trial with success == 1, from monitor.csv.
@@ -181,6 +193,17 @@ namespace detail {
       run.evalMeanReturn = v->number();
     if (const JsonValue* v = s.find("best_eval_success_rate"); v && v->isNumber())
       run.bestEvalSuccessRate = v->number();
+    if (const JsonValue* v = s.find("stopped_at_trial"); v && !v->isNull()) {
+      if (!v->isNumber() || v->number() != std::floor(v->number()) || v->number() < 0)
+        typeError("stopped_at_trial", "a whole number or null");
+      if (run.trial.empty() || v->number() != static_cast<double>(run.trial.back()))
+        throw std::runtime_error(concat(sp, ": key 'stopped_at_trial': expected the last trial of ",
+                                        monitorPath, " (",
+                                        run.trial.empty() ? std::string("none, it has no trial")
+                                                          : std::to_string(run.trial.back()),
+                                        "), got ", v->number()));
+      run.stoppedAtTrial = static_cast<long>(v->number());
+    }
     for (const auto& [key, field] :
          {std::pair{"eval_episodes", &run.evalEpisodes},
           std::pair{"eval_successes", &run.evalSuccesses},

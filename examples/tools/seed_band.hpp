@@ -7,7 +7,11 @@
 // single value; the median of an even count is the mean of the middle two;
 // the moving mean at trial k averages trials max(1, k - w + 1) .. k, so the
 // first w - 1 points average fewer trials. Runs are compared row by row
-// over the trials all of them have (the shortest run sets the length).
+// over the trials all of them have (the shortest run sets the length),
+// except that a series marked carried (a run that the stop rule
+// run.stop_when_kept ended: its learner is frozen) is first padded with its
+// last value to the length of the longest series; so only the unmarked
+// short series cut the band.
 //
 // Thread safety: pure functions.
 #pragma once
@@ -71,22 +75,39 @@ struct SeedBand {
   std::vector<double> sd;
   std::size_t seeds = 0;
   std::size_t truncatedFrom = 0;  ///< longest series length when it was cut, else 0
+  std::size_t carried = 0;        ///< carried series padded (shorter than the band), see over()
 
-  /// @param x trial numbers of the longest series; @param series one per seed.
+  /// @param x trial numbers of the longest series; @param series one per seed;
+  /// @param carry empty, or one flag per series: true pads that series (when
+  /// not empty) with its last value up to x.size() (see the file comment).
+  /// Throws std::invalid_argument when carry is neither empty nor as long as
+  /// series.
   [[nodiscard]] static SeedBand over(const std::vector<double>& x,
-                                     const std::vector<std::vector<double>>& series) {
+                                     const std::vector<std::vector<double>>& series,
+                                     const std::vector<bool>& carry = {}) {
+    if (!carry.empty() && carry.size() != series.size())
+      throw std::invalid_argument(
+          concat("SeedBand::over: ", carry.size(), " carry flags for ", series.size(), " series"));
     SeedBand b;
     b.seeds = series.size();
     if (series.empty()) return b;
+    const auto isCarried = [&](std::size_t k) {
+      return !carry.empty() && carry[k] && !series[k].empty();
+    };
     std::size_t n = x.size(), longest = 0;
-    for (const auto& s : series) {
-      n = std::min(n, s.size());
-      longest = std::max(longest, s.size());
+    for (std::size_t k = 0; k < series.size(); ++k) {
+      const std::size_t len =
+          isCarried(k) ? std::max(x.size(), series[k].size()) : series[k].size();
+      n = std::min(n, len);
+      longest = std::max(longest, len);
     }
     if (n < longest) b.truncatedFrom = longest;
+    for (std::size_t k = 0; k < series.size(); ++k)
+      b.carried += isCarried(k) && series[k].size() < n;
     std::vector<double> column(series.size());
     for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t k = 0; k < series.size(); ++k) column[k] = series[k][i];
+      for (std::size_t k = 0; k < series.size(); ++k)
+        column[k] = i < series[k].size() ? series[k][i] : series[k].back();
       const MeanSd m = meanSd(column);
       b.x.push_back(x[i]);
       b.mean.push_back(m.mean);

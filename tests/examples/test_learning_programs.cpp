@@ -679,3 +679,56 @@ TEST_CASE(
                     Catch::Contains("noise.settle_greedy_every must be >= 0, got -1"));
   fs::remove_all(dir);
 }
+
+TEST_CASE(
+    "SettlingRun: the stop rule counts the greedy episodes that succeeded in a row, rebuilt "
+    "from settle-greedy.csv on a resume, and needs the greedy settling",
+    "[programs][settling]") {
+  const fs::path dir = freshDir("settling-stop");
+  fs::create_directories(dir);
+  const fs::path log = dir / SettlingRun::kLogFile;
+  auto resumedAt = [&](std::uint64_t trial, std::int64_t stopWhenKept) {
+    std::ofstream(log, std::ios::trunc) << "5,1\n10,0\n15,1\n20,1\n25,0\n";
+    SettlingAgent a = settlingAgent(trial);
+    SettlingRun r;
+    r.begin({.settle = {.window = 4, .floor = 0.0}, .greedyEvery = 5, .stopWhenKept = stopWhenKept},
+            a, dir);
+    return r;
+  };
+  // at trial 20 the last two episodes stood (15, 20); the failure at 10 reset the count
+  const SettlingRun two = resumedAt(20, 2);
+  CHECK(two.keptEpisodes() == 2);
+  CHECK(two.kept());
+  const SettlingRun three = resumedAt(20, 3);
+  CHECK(three.keptEpisodes() == 2);
+  CHECK_FALSE(three.kept());
+  CHECK(three.mayStopAfter(25));        // a third success there would stop
+  CHECK_FALSE(three.mayStopAfter(24));  // no greedy episode after trial 24
+  // at trial 25 the episode there fell: the count starts again
+  const SettlingRun fell = resumedAt(25, 1);
+  CHECK(fell.keptEpisodes() == 0);
+  CHECK_FALSE(fell.kept());
+  CHECK(fell.mayStopAfter(30));
+  // off (0): never kept, whatever stood
+  const SettlingRun off = resumedAt(20, 0);
+  CHECK(off.keptEpisodes() == 2);
+  CHECK_FALSE(off.kept());
+  CHECK_FALSE(off.mayStopAfter(25));
+
+  // the rule counts greedy episodes: without them it is refused, named
+  SettlingAgent b = settlingAgent(0);
+  SettlingRun r;
+  const SettlingConfig learningTrials{.settle = {.window = 4, .floor = 0.0}, .stopWhenKept = 3};
+  CHECK_THROWS_WITH(r.begin(learningTrials, b, dir),
+                    Catch::Contains("run.stop_when_kept = 3 counts the greedy settling episodes: "
+                                    "it needs noise.settle_greedy_every > 0 and "
+                                    "noise.settle_floor < 1"));
+  const SettlingConfig settlingOff{.greedyEvery = 5, .stopWhenKept = 3};  // floor 1
+  CHECK_THROWS_WITH(r.begin(settlingOff, b, dir), Catch::Contains("run.stop_when_kept = 3"));
+  const SettlingConfig negative{
+      .settle = {.window = 4, .floor = 0.0}, .greedyEvery = 5, .stopWhenKept = -1};
+  CHECK_THROWS_WITH(
+      r.begin(negative, b, dir),
+      Catch::Contains("run.stop_when_kept must be >= 0 (0: never stop early), got -1"));
+  fs::remove_all(dir);
+}

@@ -1174,6 +1174,68 @@ TEST_CASE(
 }
 
 TEST_CASE(
+    "aegsbfn-standup: run.stop_when_kept ends learning after that many greedy episodes in a row "
+    "stood, with the last trial's outputs, and a resumed stopped run learns no more",
+    "[standup][program]") {
+  const fs::path out = freshDir("stop-kept"), cfg = freshDir("stop-cfg"),
+                 log = freshDir("stop-log");
+  fs::create_directories(cfg);
+  fs::create_directories(log);
+  // The standing start of the settling test: every greedy episode stands.
+  const std::string standing =
+      "task:\n  start_angles: [0.0, 0.0, -0.04]\n  start_hip_x: 0.05\n"
+      "  start_target_offset: [0, 0, 0]\n  trial_seconds: 0.4\n  balance_seconds: 0.2\n"
+      "noise:\n  settle_window: 1\n  settle_floor: 0\n  settle_greedy_every: 2\n";
+  std::ofstream(cfg / "stop.yaml") << standing << "run:\n  stop_when_kept: 2\n";
+  std::ofstream(cfg / "off.yaml") << standing << "run:\n  stop_when_kept: 0\n";
+  REQUIRE(run("--trials 10 --seed 2 --eval 1 --eval-perturbed 0 --config " +
+              (cfg / "stop.yaml").string() + " --out " + out.string()) == 0);
+  CHECK(lines(out / "settle-greedy.csv") == std::vector<std::string>{"2,1", "4,1"});
+  const YAML::Node s = YAML::LoadFile((out / "summary.json").string());
+  CHECK(s["trials"].as<int>() == 4);
+  CHECK(s["stopped_at_trial"].as<int>() == 4);
+  CHECK(s["eval_successes"].as<int>() == 1);
+  CHECK(rowsWithoutTime(out / "monitor.csv").size() == 4);
+  CHECK(lines(out / "trials.csv").size() == 5);
+  CHECK(fs::exists(out / "trajectory-trial-00004.csv"));  // the last trial's, as at run.trials
+  const fs::path last = out / "checkpoints/checkpoint-0000000004.aegc";
+  REQUIRE(fs::exists(last));
+
+  // resumed from the last checkpoint: the rule still holds, no trial is added
+  const std::vector<std::string> rows = rowsWithoutTime(out / "monitor.csv");
+  REQUIRE(runLogged("--eval 1 --config " + (out / "config.yaml").string() + " --resume " +
+                        last.string() + " --out " + out.string(),
+                    log / "resume.log") == 0);
+  CHECK(rowsWithoutTime(out / "monitor.csv") == rows);
+  CHECK(lines(out / "settle-greedy.csv") == std::vector<std::string>{"2,1", "4,1"});
+  const YAML::Node r = YAML::LoadFile((out / "summary.json").string());
+  CHECK(r["trials"].as<int>() == 4);
+  CHECK(r["stopped_at_trial"].as<int>() == 4);
+
+  // without the rule the same run learns its 10 trials; stopped_at_trial is null
+  const fs::path full = freshDir("stop-off");
+  REQUIRE(run("--trials 10 --seed 2 --eval 0 --config " + (cfg / "off.yaml").string() + " --out " +
+              full.string()) == 0);
+  CHECK(lines(full / "settle-greedy.csv").size() == 5);
+  CHECK(rowsWithoutTime(full / "monitor.csv").size() == 10);
+  CHECK(rowsWithoutTime(full / "monitor.csv")[3] == rows[3]);  // the same run up to the stop
+  const YAML::Node f = YAML::LoadFile((full / "summary.json").string());
+  CHECK(f["trials"].as<int>() == 10);
+  CHECK(f["stopped_at_trial"].IsNull());
+
+  // the rule without greedy episodes is refused before anything is written
+  std::ofstream(cfg / "bad.yaml")
+      << "noise:\n  settle_greedy_every: 0\nrun:\n  stop_when_kept: 3\n";
+  const fs::path none = freshDir("stop-none");
+  CHECK(runLogged("--trials 2 --config " + (cfg / "bad.yaml").string() + " --out " + none.string(),
+                  log / "bad.log") == 2);
+  CHECK_THAT(fileText(log / "bad.log"),
+             Catch::Contains("run.stop_when_kept = 3 counts the greedy settling episodes"));
+  CHECK_FALSE(fs::exists(none));
+  for (const fs::path& d : {out, cfg, log, full, none}) fs::remove_all(d);
+}
+
+TEST_CASE(
     "aegsbfn-standup: task.model_file and task.chair_file choose the model files, which are "
     "checked before the run, resolved in config.yaml and hashed into the run identity",
     "[standup][program]") {

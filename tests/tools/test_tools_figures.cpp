@@ -316,3 +316,41 @@ TEST_CASE("Trajectories in the TrajectoryRecorder format: t column, chest height
   CHECK_THROWS_WITH(chestHeightFigure(sel, FigureOptions{}, why),
                     Contains(file.string()) && Contains("'chest_height'"));
 }
+
+TEST_CASE("Band figures carry a run stopped by run.stop_when_kept forward and note it",
+          "[tools][figures]") {
+  // AE: seed 0 learns 10 trials, seed 1 stopped after 4: its units (and its
+  // moving mean of success) are carried to trial 10. A: seed 0 learns 10
+  // trials, seed 1 has 6 so far without a stop: the A curve stops at 6.
+  using aegsbfn::test::writeStopRuleRun;
+  aegsbfn::test::ScratchDir dir("band-stopped");
+  const std::vector<int> ten{1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
+  writeStopRuleRun(dir.path() / "ae" / "seed-000", "ae", 0, ten, ten, "null");
+  writeStopRuleRun(dir.path() / "ae" / "seed-001", "ae", 1, {1, 2, 3, 4}, {1, 2, 3, 4}, "4");
+  writeStopRuleRun(dir.path() / "a" / "seed-000", "a", 0, ten, ten, "");
+  writeStopRuleRun(dir.path() / "a" / "seed-001", "a", 1, {1, 2, 3, 4, 5, 6}, {1, 2, 3, 4, 5, 6},
+                   "");
+  const auto runs = findRunFolders(dir.path());
+  std::vector<const RunFolder*> sel;
+  for (const auto& r : runs) sel.push_back(&r);
+  FigureOptions fo;
+  std::string why;
+  const auto noteOf = [](const XmlElement& svg) {
+    for (const XmlElement* t : svg.all("text"))
+      if (const auto* c = t->attribute("class"); c && *c == "note") return t->text;
+    return std::string();
+  };
+  for (const auto& plot : {unitsFigure(sel, "actor", fo, why), successRateFigure(sel, fo, why),
+                           returnFigure(sel, fo, why), lengthFigure(sel, fo, why)}) {
+    REQUIRE(plot);
+    const auto svg = checkedSvg(plot->render());
+    REQUIRE(seriesOf(*svg, "AE-GSBFN").size() == 1);
+    REQUIRE(seriesOf(*svg, "A-GSBFN").size() == 1);
+    CHECK(pointCount(*seriesOf(*svg, "AE-GSBFN")[0]->attribute("points")) == 10);
+    CHECK(pointCount(*seriesOf(*svg, "A-GSBFN")[0]->attribute("points")) == 6);
+    CHECK_THAT(noteOf(*svg),
+               Contains("AE-GSBFN 2 seeds, 10 trials (1 run stopped by run.stop_when_kept "
+                        "carried forward);") &&
+                   Contains("A-GSBFN 2 seeds, 6 trials (cut from 10 to the shortest run)"));
+  }
+}

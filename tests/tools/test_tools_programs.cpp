@@ -24,7 +24,6 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-
 std::size_t polylinesOf(const std::string& svgText, const std::string& label) {
   const auto svg = XmlChecker::parse(svgText);
   std::size_t n = 0;
@@ -159,4 +158,46 @@ TEST_CASE("aegsbfn-aggregate and aegsbfn-plot read their numbers with the config
     CHECK_THAT(r.output, Contains(message));
   }
   CHECK_FALSE(std::filesystem::exists(dir.path() / "figs"));
+}
+
+TEST_CASE(
+    "aegsbfn-aggregate counts runs stopped by run.stop_when_kept at --units-at and reports "
+    "their stop trials",
+    "[tools][programs]") {
+  // AE: seed 0 stopped at 3 with 4 actor units, seed 1 learned 6 trials (6
+  // actor units at trial 5), seed 2 has 4 trials so far (left out at 5).
+  using aegsbfn::test::writeStopRuleRun;
+  ScratchDir dir("aggregate-stopped");
+  const auto runs = dir.path() / "runs";
+  writeStopRuleRun(runs / "ae" / "seed-000", "ae", 0, {2, 3, 4}, {5, 6, 7}, "3");
+  writeStopRuleRun(runs / "ae" / "seed-001", "ae", 1, {1, 2, 3, 4, 6, 8}, {1, 2, 3, 4, 5, 6},
+                   "null");
+  writeStopRuleRun(runs / "ae" / "seed-002", "ae", 2, {9, 9, 9, 9}, {9, 9, 9, 9}, "");
+  const auto out = dir.path() / "agg.json";
+  const auto r = runCommand(std::string(AEGSBFN_AGGREGATE_EXE) + " " + quoted(runs) +
+                                " --units-at 5 --out " + quoted(out),
+                            dir.path());
+  INFO(r.output);
+  REQUIRE(r.exitCode == 0);
+  CHECK_THAT(r.output,
+             Contains("1 runs stopped by run.stop_when_kept, at trial median / min / max 3.0 / 3 "
+                      "/ 3") &&
+                 Contains("at trial 5 (2 runs, 1 of them stopped earlier, with their last units) "
+                          "actor units 5.00 +- 1.41, critic units 6.00 +- 1.41"));
+  const JsonValue j = JsonValue::parse(readFile(out), out.string());
+  const JsonValue& m = j.find("methods")->array().at(0);
+  CHECK(m.find("runs_stopped_when_kept")->number() == 1);
+  CHECK(m.find("stopped_at_trial")->find("median")->number() == 3);
+  CHECK(m.find("units_at_trial")->find("actor")->find("mean")->number() == Approx(5));
+  CHECK(m.find("units_at_trial")->find("actor")->find("n")->number() == 2);
+  CHECK(m.find("units_at_trial")->find("runs_stopped_before")->number() == 1);
+
+  // A stopped_at_trial that is not the monitor's last trial stops the program.
+  writeStopRuleRun(runs / "ae" / "seed-000", "ae", 0, {2, 3, 4}, {5, 6, 7}, "2");
+  const auto bad =
+      runCommand(std::string(AEGSBFN_AGGREGATE_EXE) + " " + quoted(runs) + " --out " + quoted(out),
+                 dir.path());
+  CHECK(bad.exitCode == 1);
+  CHECK_THAT(bad.output, Contains((runs / "ae" / "seed-000" / "summary.json").string() +
+                                  ": key 'stopped_at_trial'"));
 }

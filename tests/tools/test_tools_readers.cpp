@@ -364,3 +364,143 @@ TEST_CASE("Aggregate: final greedy controllers that stand and the perturbed-star
                  Contains("best greedy controller during learning (checkpoint-best) succeeds "
                           "on 1 of 2 runs with --eval-every"));
 }
+
+TEST_CASE("Run folders read stopped_at_trial and reject a bad one naming the file",
+          "[tools][runs]") {
+  // A value, null, absent (an older folder); then bad ones.
+  using aegsbfn::test::writeStopRuleRun;
+  ScratchDir dir("stopped-at");
+  const auto run = dir.path() / "ae" / "seed-000";
+  const std::string summary = (run / "summary.json").string();
+  const std::string monitor = (run / "monitor.csv").string();
+  writeStopRuleRun(run, "ae", 0, {1, 2, 3}, {1, 2, 3}, "3");
+  CHECK(readRunFolder(run).stoppedAtTrial == 3);
+  writeStopRuleRun(run, "ae", 0, {1, 2, 3}, {1, 2, 3}, "null");
+  CHECK_FALSE(readRunFolder(run).stoppedAtTrial);
+  writeStopRuleRun(run, "ae", 0, {1, 2, 3}, {1, 2, 3}, "");  // an older folder
+  CHECK_FALSE(readRunFolder(run).stoppedAtTrial);
+
+  writeStopRuleRun(run, "ae", 0, {1, 2, 3}, {1, 2, 3}, "2");
+  CHECK_THROWS_WITH(readRunFolder(run),
+                    Contains(summary + ": key 'stopped_at_trial': expected the last trial of " +
+                             monitor + " (3), got 2"));
+  for (const char* bad : {"2.5", "\"3\"", "-3", "true"}) {
+    INFO(bad);
+    writeStopRuleRun(run, "ae", 0, {1, 2, 3}, {1, 2, 3}, bad);
+    CHECK_THROWS_WITH(readRunFolder(run),
+                      Contains(summary + ": key 'stopped_at_trial': expected a whole number or "
+                                         "null"));
+  }
+  writeStopRuleRun(run, "ae", 0, {}, {}, "0");
+  CHECK_THROWS_WITH(readRunFolder(run), Contains(summary + ": key 'stopped_at_trial'") &&
+                                            Contains("(none, it has no trial), got 0"));
+}
+
+TEST_CASE(
+    "Aggregate: stopped runs count at a later trial with their last units and report "
+    "their stop trials",
+    "[tools][aggregate]") {
+  // AE, units at trial 5 (actor / critic):
+  //   seed 0: stopped at 3, last row 4 / 7        -> counts with 4 / 7
+  //   seed 1: 6 trials, no stop, trial 5: 6 / 5   -> 6 / 5
+  //   seed 2: 4 trials, no stop (unfinished)      -> left out
+  //   seed 3: stopped at 7, trial 5: 2 / 3        -> 2 / 3
+  //   seed 4: stopped at 5, trial 5: 8 / 5        -> 8 / 5
+  // so actor 4, 6, 2, 8 (mean 5, sd sqrt(20/3)), critic 7, 5, 3, 5 (mean 5,
+  // sd sqrt(8/3)) over 4 runs, 1 of them stopped before trial 5; 3 runs
+  // stopped, at 3, 7, 5 (median 5). A: two full runs, no stop.
+  using aegsbfn::test::writeStopRuleRun;
+  ScratchDir dir("aggregate-stopped");
+  const auto ae = dir.path() / "standup" / "ae";
+  writeStopRuleRun(ae / "seed-000", "ae", 0, {2, 3, 4}, {5, 6, 7}, "3");
+  writeStopRuleRun(ae / "seed-001", "ae", 1, {1, 2, 3, 4, 6, 8}, {1, 2, 3, 4, 5, 6}, "null");
+  writeStopRuleRun(ae / "seed-002", "ae", 2, {9, 9, 9, 9}, {9, 9, 9, 9}, "");
+  writeStopRuleRun(ae / "seed-003", "ae", 3, {1, 1, 1, 1, 2, 2, 2}, {3, 3, 3, 3, 3, 3, 3}, "7");
+  writeStopRuleRun(ae / "seed-004", "ae", 4, {1, 2, 3, 4, 8}, {1, 2, 3, 4, 5}, "5");
+  const auto a = dir.path() / "standup" / "a";
+  writeStopRuleRun(a / "seed-000", "a", 0, {1, 2, 3, 4, 5}, {1, 2, 3, 4, 5}, "null");
+  writeStopRuleRun(a / "seed-001", "a", 1, {1, 2, 3, 4, 7}, {1, 2, 3, 4, 7}, "");
+  const auto runs = findRunFolders(dir.path());
+  const auto summary = summarizeMethods(runs, 100, 5);
+  REQUIRE(summary.size() == 2);
+  const MethodSummary& s = summary[0];
+  CHECK(s.method == "ae");
+  CHECK(s.actorUnitsAt.n == 4);
+  CHECK(s.actorUnitsAt.mean == Approx(5));
+  CHECK(s.actorUnitsAt.sd == Approx(std::sqrt(20.0 / 3.0)));
+  CHECK(s.criticUnitsAt.mean == Approx(5));
+  CHECK(s.criticUnitsAt.sd == Approx(std::sqrt(8.0 / 3.0)));
+  CHECK(s.unitsAtStoppedBefore == 1);
+  CHECK(s.stoppedWhenKept == 3);
+  CHECK(s.stoppedAtMedian == 5);
+  CHECK(s.stoppedAtMin == 3);
+  CHECK(s.stoppedAtMax == 7);
+  // The other numbers stay per run: the last rows, the trials learned.
+  CHECK(s.actorUnits.mean == Approx((4 + 8 + 9 + 2 + 8) / 5.0));
+  CHECK(s.trials.mean == Approx((3 + 6 + 4 + 7 + 5) / 5.0));
+  const MethodSummary& none = summary[1];
+  CHECK(none.stoppedWhenKept == 0);
+  CHECK(std::isnan(none.stoppedAtMedian));
+  CHECK(none.actorUnitsAt.n == 2);
+  CHECK(none.unitsAtStoppedBefore == 0);
+
+  // Beyond every run: only the three stopped ones count, with their last rows.
+  const auto beyond = summarizeMethods(runs, 100, 8);
+  CHECK(beyond[0].actorUnitsAt.n == 3);
+  CHECK(beyond[0].actorUnitsAt.mean == Approx((4 + 2 + 8) / 3.0));
+  CHECK(beyond[0].unitsAtStoppedBefore == 3);
+  CHECK(beyond[1].actorUnitsAt.n == 0);
+
+  const JsonValue j = JsonValue::parse(summaryJson(summary), "aggregate.json");
+  const auto& methods = j.find("methods")->array();
+  CHECK(methods[0].find("runs_stopped_when_kept")->number() == 3);
+  const JsonValue* at = methods[0].find("stopped_at_trial");
+  REQUIRE(at);
+  CHECK(at->find("median")->number() == 5);
+  CHECK(at->find("min")->number() == 3);
+  CHECK(at->find("max")->number() == 7);
+  CHECK(methods[0].find("units_at_trial")->find("runs_stopped_before")->number() == 1);
+  CHECK(methods[0].find("units_at_trial")->find("actor")->find("n")->number() == 4);
+  CHECK(methods[1].find("runs_stopped_when_kept")->number() == 0);
+  REQUIRE(methods[1].find("stopped_at_trial"));
+  CHECK(methods[1].find("stopped_at_trial")->isNull());
+  const std::string table = summaryTable(summary);
+  CHECK_THAT(table, Contains("AE-GSBFN: ") &&
+                        Contains("; 3 runs stopped by run.stop_when_kept, at trial median / min / "
+                                 "max 5.0 / 3 / 7") &&
+                        Contains("at trial 5 (4 runs, 1 of them stopped earlier, with their last "
+                                 "units) actor units 5.00 +- 2.58, critic units 5.00 +- 1.63"));
+  // A method without a stopped run says nothing of the rule in the table.
+  const std::string aLine = table.substr(table.find("standup A-GSBFN: "));
+  CHECK_THAT(aLine.substr(0, aLine.find('\n')),
+             !Contains("stop_when_kept") && Contains("at trial 5 (2 runs) actor units"));
+}
+
+TEST_CASE(
+    "SeedBand carries stopped runs forward with their last value and cuts unstopped short "
+    "ones",
+    "[tools][stats]") {
+  // Run 0 of 4 trials, run 1 stopped after 2 (carried: 5, 5 at trials 3-4).
+  const SeedBand b = SeedBand::over({1, 2, 3, 4}, {{1, 2, 3, 7}, {3, 5}}, {false, true});
+  CHECK(b.x == std::vector<double>{1, 2, 3, 4});
+  CHECK(b.mean == std::vector<double>{2, 3.5, 4, 6});
+  CHECK(b.sd[3] == Approx(std::sqrt(2.0)));
+  CHECK(b.truncatedFrom == 0);
+  CHECK(b.carried == 1);
+  // An unstopped run of 3 trials still cuts the band there; the stopped run
+  // is carried up to it.
+  const SeedBand cut =
+      SeedBand::over({1, 2, 3, 4}, {{1, 2, 3, 7}, {3, 5}, {2, 2, 2}}, {false, true, false});
+  CHECK(cut.x == std::vector<double>{1, 2, 3});
+  CHECK(cut.mean == std::vector<double>{2, 3, 10.0 / 3.0});
+  CHECK(cut.truncatedFrom == 4);
+  CHECK(cut.carried == 1);
+  // The longest run stopped: nothing past it; every run stopped: none is cut.
+  const SeedBand all = SeedBand::over({1, 2, 3}, {{1, 2, 3}, {4}}, {true, true});
+  CHECK(all.mean == std::vector<double>{2.5, 3, 3.5});
+  CHECK(all.truncatedFrom == 0);
+  CHECK(all.carried == 1);
+  // A stopped run that reaches the end is not counted as carried.
+  CHECK(SeedBand::over({1, 2}, {{1, 2}, {3, 4}}, {true, false}).carried == 0);
+  CHECK_THROWS_AS(SeedBand::over({1}, {{1}}, {true, false}), std::invalid_argument);
+}

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -41,6 +42,27 @@ class ScratchDir {
 inline void writeFile(const std::filesystem::path& p, const std::string& text) {
   std::filesystem::create_directories(p.parent_path());
   std::ofstream(p, std::ios::binary) << text;
+}
+
+/// Writes a run folder for the stop-rule tests: monitor.csv with trials 1 ..
+/// actor.size() (success 1 on the last trial only, the given actor and
+/// critic unit counts, of equal length) and summary.json with growth, seed
+/// and, unless stoppedAt is empty, "stopped_at_trial": stoppedAt (JSON text,
+/// e.g. "3" or "null").
+inline void writeStopRuleRun(const std::filesystem::path& folder, const std::string& growth,
+                             int seed, const std::vector<int>& actor,
+                             const std::vector<int>& critic, const std::string& stoppedAt) {
+  std::string monitor =
+      "#{\"t_start\": 0, \"env_id\": \"standup\"}\n"
+      "r,l,t,trial,success,actor_units,critic_units,allocations,eliminations\n";
+  for (std::size_t i = 0; i < actor.size(); ++i)
+    monitor += "-1,10,0.1," + std::to_string(i + 1) + "," + (i + 1 == actor.size() ? "1" : "0") +
+               "," + std::to_string(actor[i]) + "," + std::to_string(critic.at(i)) + ",0,0\n";
+  writeFile(folder / "monitor.csv", monitor);
+  std::string summary =
+      "{\"task\": \"standup\", \"growth\": \"" + growth + "\", \"seed\": " + std::to_string(seed);
+  if (!stoppedAt.empty()) summary += ", \"stopped_at_trial\": " + stoppedAt;
+  writeFile(folder / "summary.json", summary + "}\n");
 }
 
 inline std::string readFile(const std::filesystem::path& p) {
