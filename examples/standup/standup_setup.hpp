@@ -18,10 +18,13 @@
 // 0.1 s) scaled down where the critic's value is high
 // (value_scaled_low_pass_noise.hpp) and locked while the greedy controller
 // stands (success_settling.hpp: a greedy episode after every 25th trial,
-// no noise while the last one stood).
-// presets/no-settling.yaml is the same without the settling: the paper's
-// learner exactly, as it keeps (or loses) its success by itself;
-// presets/settle-soft.yaml settles the noise to a tenth instead of off.
+// no noise while the last one stood), the actor's weights bounded by 3
+// (agent.actor_weight_bound), and learning ended once 5 greedy episodes in
+// a row stood (run.stop_when_kept).
+// presets/no-settling.yaml is the same without the settling, the bound and
+// the stop: the paper's learner exactly, as it keeps (or loses) its success
+// by itself; presets/lock-full-length.yaml keeps the lock without the bound
+// and the stop; presets/settle-soft.yaml settles the noise to a tenth.
 // presets/paper-model.yaml runs the plain model (the plant's servo gains,
 // feet drawn back, sigma 1.0 unscaled noise).
 // Task parameters and their readings: docs/standup.md.
@@ -67,7 +70,11 @@ struct StandUpSetup {
   /// while it fell (window 1, floor 0). Eq. 4 learns from the noise, so a
   /// controller that stands is no longer rewritten by its own exploration.
   /// floor 1 is off: the paper's method.
-  SettlingConfig settling{.settle = {.window = 1, .floor = 0.0}, .greedyEvery = 25};
+  /// Learning ends once 5 greedy episodes in a row stood (run.stop_when_kept;
+  /// ours): the 100 trials after the first of them run without noise, so the
+  /// controller is kept, and later trials could only lose it.
+  SettlingConfig settling{
+      .settle = {.window = 1, .floor = 0.0}, .greedyEvery = 25, .stopWhenKept = 5};
   /// Perturbed evaluation starts (--eval-perturbed; task.perturb_* keys).
   StandUpPerturbationParams perturbation;
   std::int64_t trajectoryEvery = 500;
@@ -82,6 +89,11 @@ struct StandUpSetup {
     c.gridLower = {-2.0, -3.0, 0.0, -3.0, -1.0, -3.0, -0.8, -3.0};
     c.gridUpper = {0.0, 3.0, 2.0, 3.0, 0.2, 3.0, 1.4, 3.0};
     c.gridCounts = {3, 3, 3, 3, 3, 3, 3, 3};
+    // Actor weights clipped to [-3, 3] after each update (ours): the
+    // pre-squash output stays within 3, where g' is still 0.09 (0.5 at 0), so the noise
+    // keeps moving the action and eq. 4 can undo a weight that fall TD
+    // errors drove up.
+    c.learner.actor.weightBound = 3.0;
     return c;
   }();
   RunConfig run = [] {

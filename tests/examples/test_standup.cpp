@@ -932,11 +932,21 @@ TEST_CASE("aegsbfn-standup: with its defaults AE-GSBFN learns to rise within 100
     const fs::path dir = out / "ae" / ("seed-00" + std::to_string(seed));
     REQUIRE(fs::exists(dir / "summary.json"));
     const YAML::Node summary = YAML::LoadFile((dir / "summary.json").string());
-    CHECK(summary["trials"].as<int>() == 1000);
+    // all 1000 trials, or fewer when the stop rule (run.stop_when_kept) ended
+    // learning on a controller whose last 5 greedy episodes stood
+    const int trials = summary["trials"].as<int>();
+    if (summary["stopped_at_trial"].IsNull()) {
+      CHECK(trials == 1000);
+    } else {
+      CHECK(summary["stopped_at_trial"].as<int>() == trials);
+      CHECK(trials % 25 == 0);  // a greedy episode after every 25th trial decides
+      CHECK(trials >= 125);     // the 5th of them stood, the noise off after the 1st
+      CHECK(summary["success_rate_last_100"].as<double>() > 0.9);  // the noise was off
+    }
     CHECK(summary["actor_units"].as<int>() < 200);
     double early = 0.0, late = 0.0;
     const std::vector<std::string> rows = lines(dir / "trials.csv");
-    REQUIRE(rows.size() == 1001);
+    REQUIRE(rows.size() == std::size_t(trials) + 1);
     for (std::size_t k = 1; k < rows.size(); ++k) {
       std::stringstream ss(rows[k]);
       std::string cell;
@@ -944,7 +954,7 @@ TEST_CASE("aegsbfn-standup: with its defaults AE-GSBFN learns to rise within 100
       for (int c = 0; std::getline(ss, cell, ','); ++c)
         if (c == 3) chest = std::stod(cell);  // max_chest_height
       if (k <= 100) early += chest / 100.0;
-      if (k > 900) late += chest / 100.0;
+      if (k + 100 >= rows.size()) late += chest / 100.0;  // the last 100 trials
     }
     INFO("seed " << seed << ": mean highest chest " << early << " m (trials 1-100), " << late
                  << " m (901-1000), actor units " << summary["actor_units"].as<int>());
@@ -1139,7 +1149,7 @@ TEST_CASE(
       "  start_target_offset: [0, 0, 0]\n  trial_seconds: 0.4\n  balance_seconds: 0.2\n"
       "noise:\n  settle_window: 2\n  settle_greedy_every: 1\n";
   std::ofstream(cfg / "on.yaml") << standing << "  settle_floor: 0.1\n";
-  std::ofstream(cfg / "off.yaml") << standing << "  settle_floor: 1\n";
+  std::ofstream(cfg / "off.yaml") << standing << "  settle_floor: 1\nrun:\n  stop_when_kept: 0\n";
   const std::string args = "--trials 4 --seed 2 --eval 0 --checkpoint-every 2";
   REQUIRE(run(args + " --config " + (cfg / "on.yaml").string() + " --out " + on.string()) == 0);
   REQUIRE(run(args + " --config " + (cfg / "off.yaml").string() + " --out " + off.string()) == 0);
@@ -1170,6 +1180,8 @@ TEST_CASE(
   CHECK(c["noise"]["settle_floor"].as<double>() == 0.0);
   CHECK(c["noise"]["settle_window"].as<int>() == 1);
   CHECK(c["noise"]["settle_greedy_every"].as<int>() == 25);
+  CHECK(c["run"]["stop_when_kept"].as<int>() == 5);  // learning ends once 5 in a row stood
+  CHECK(c["agent"]["actor_weight_bound"].as<double>() == 3.0);
   for (const fs::path& d : {on, off, resumed, cfg, defaults}) fs::remove_all(d);
 }
 

@@ -17,3 +17,7 @@ task:
 noise:
   settle_window: 4   # the soft settling it was measured with (settle-soft.yaml)
   settle_floor: 0.1
+agent:
+  actor_weight_bound: 0   # measured without the bound and the stop
+run:
+  stop_when_kept: 0

@@ -22,6 +22,7 @@
 #   own exploration.
 agent:
   u_max: [0.04363323129985824]
+  actor_weight_bound: 0   # eq. 4 unbounded, as the paper has it
 task:
   servo_kp: [40, 40, 30]   # the plant's gains and full target range
   servo_kd: [1, 1, 0.5]
@@ -35,3 +36,5 @@ noise:
   v1: -1
   min_scale: 0.1
   settle_floor: 1   # no success settling: the rows above were measured without it
+run:
+  stop_when_kept: 0       # no greedy episodes to count: the run learns its run.trials

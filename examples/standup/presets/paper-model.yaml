@@ -23,3 +23,7 @@ noise:
   v1: 0
   min_scale: 0
   settle_floor: 1   # no success settling: the rows above were measured without it
+agent:
+  actor_weight_bound: 0   # eq. 4 unbounded, as the paper has it
+run:
+  stop_when_kept: 0       # no greedy episodes to count: the run learns its run.trials

@@ -10,3 +10,7 @@
 noise:
   settle_window: 4
   settle_floor: 0.1
+agent:
+  actor_weight_bound: 0   # measured without the bound and the stop
+run:
+  stop_when_kept: 0
