@@ -13,13 +13,11 @@
 // Either way the resumed run sets the same noise scale and repeats the
 // uninterrupted run's trials.
 //
-// The stop rule (run.stop_when_kept K, ours, not the paper's): with greedy
+// The stop rule (run.stop_when_kept K, ours, not the paper's; the count is
+// SuccessSettling::successesInARow, success_settling.hpp): with greedy
 // gating, learning ends after the trial whose greedy episode is the K-th
-// success in a row (kept()). A controller the lock has kept for K checks
-// only stands in for itself in the trials after them (no noise, so eq. 4
-// does not move the actor), so these trials cost time and can only lose
-// it (an AE-GSBFN elimination changes the actor). The run of successes is
-// rebuilt from settle-greedy.csv on a resume.
+// success in a row (kept()). The count is rebuilt with the rest of the
+// settling's state from settle-greedy.csv on a resume.
 //
 // A program holds one SettlingRun, calls begin() in beforeTraining (after
 // a resume has restored the agent) and afterTrial() after each learning
@@ -108,7 +106,7 @@ class SettlingRun {
              const std::optional<std::filesystem::path>& out) {
     config.validate();
     config_ = config;
-    keptEpisodes_ = 0;
+    settling_.reset();
     if (!config.enabled()) return;
     settling_.emplace(config.settle);
     const std::uint64_t done = agent.counters().trials;
@@ -138,7 +136,6 @@ class SettlingRun {
       agent.noise().setTrialScale(settling_->scale());
     } else if (const std::optional<bool> ok = settleOnGreedyEpisode(*settling_, agent, task, trial,
                                                                     config_.greedyEvery, seed)) {
-      keptEpisodes_ = *ok ? keptEpisodes_ + 1 : 0;
       if (log_) {
         *log_ << trial << ',' << (*ok ? 1 : 0) << std::endl;
         if (!*log_) throw std::runtime_error(std::string("cannot write ") + kLogFile);
@@ -150,10 +147,12 @@ class SettlingRun {
   [[nodiscard]] double scale() const noexcept { return settling_ ? settling_->scale() : 1.0; }
   [[nodiscard]] bool enabled() const noexcept { return settling_.has_value(); }
   /// Greedy episodes in a row that succeeded, up to the last one run.
-  [[nodiscard]] std::int64_t keptEpisodes() const noexcept { return keptEpisodes_; }
+  [[nodiscard]] std::int64_t keptEpisodes() const noexcept {
+    return settling_ ? std::int64_t(settling_->successesInARow()) : 0;
+  }
   /// The stop rule holds: run.stop_when_kept > 0 greedy episodes in a row succeeded.
   [[nodiscard]] bool kept() const noexcept {
-    return config_.stopWhenKept > 0 && keptEpisodes_ >= config_.stopWhenKept;
+    return config_.stopWhenKept > 0 && keptEpisodes() >= config_.stopWhenKept;
   }
   /// Learning trial `trial` (from 1, not yet passed to afterTrial) may be the
   /// run's last: its greedy episode, if it succeeds, makes kept() true. For
@@ -161,7 +160,7 @@ class SettlingRun {
   [[nodiscard]] bool mayStopAfter(std::uint64_t trial) const noexcept {
     return settling_ && config_.stopWhenKept > 0 && config_.greedyEvery > 0 &&
            trial % std::uint64_t(config_.greedyEvery) == 0 &&
-           keptEpisodes_ + 1 >= config_.stopWhenKept;
+           keptEpisodes() + 1 >= config_.stopWhenKept;
   }
 
  private:
@@ -192,7 +191,6 @@ class SettlingRun {
                                  ": expected \"trial,0|1\", got '" + row + "'");
       }
       settling_->record(flag == "1");
-      keptEpisodes_ = flag == "1" ? keptEpisodes_ + 1 : 0;
       kept += row + '\n';
     }
     in.close();
@@ -202,7 +200,6 @@ class SettlingRun {
   SettlingConfig config_;
   std::optional<SuccessSettling> settling_;
   std::optional<std::ofstream> log_;
-  std::int64_t keptEpisodes_ = 0;
 };
 
 }  // namespace aegsbfn::examples

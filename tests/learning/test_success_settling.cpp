@@ -178,3 +178,39 @@ TEST_CASE(
   CHECK_THROWS_WITH((void)greedySettlingCallback(settling, agent, task, -2, 5),
                     Catch::Contains("every must be >= 1 trial, got -2"));
 }
+
+TEST_CASE(
+    "SuccessSettling counts the successes in a row, and greedySettlingCallback with stopWhenKept K "
+    "ends train() after the trial of the K-th greedy success in a row",
+    "[learning][settling]") {
+  SuccessSettling s({.window = 3, .floor = 0.0});
+  CHECK(s.successesInARow() == 0);
+  for (const bool ok : {true, true, false, true, true, true, true}) s.record(ok);
+  CHECK(s.successesInARow() == 4);  // beyond the window: the count is not the ring's
+  CHECK(s.successes() == 3);
+  s.record(false);
+  CHECK(s.successesInARow() == 0);
+
+  // greedy episodes after trials 3, 6, 9, ...: the 4th success in a row is after trial 12
+  SettlingAgent agent = makeSettlingAgent();
+  SuccessSettling settling({.window = 1, .floor = 0.0});
+  AlwaysSucceeds task;
+  TrainOptions o;
+  o.trials = 30;
+  const TrainResult r =
+      train(agent, task, o, greedySettlingCallback(settling, agent, task, 3, 5, 4));
+  CHECK(r.stopped);
+  CHECK(agent.counters().trials == 12);
+  CHECK(settling.trials() == 4);
+  CHECK(settling.successesInARow() == 4);
+  CHECK(agent.noise().trialScale() == 0.0);  // the lock: floor 0, window 1
+
+  // 0 never stops; a negative K is refused, named
+  SettlingAgent b = makeSettlingAgent();
+  SuccessSettling again({.window = 1, .floor = 0.0});
+  const TrainResult full = train(b, task, o, greedySettlingCallback(again, b, task, 3, 5, 0));
+  CHECK_FALSE(full.stopped);
+  CHECK(b.counters().trials == 30);
+  CHECK_THROWS_WITH((void)greedySettlingCallback(again, b, task, 3, 5, -1),
+                    Catch::Contains("stopWhenKept must be >= 0 (0: never), got -1"));
+}

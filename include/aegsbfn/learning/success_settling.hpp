@@ -31,6 +31,13 @@
 // actor itself succeeds. The greedy episode does not change the agent
 // (evaluateGreedy), so only the scale it sets changes the learning run.
 //
+// Ending learning on a kept controller (greedySettlingCallback's
+// stopWhenKept K; ours): learning ends after the trial whose greedy episode
+// is the K-th success in a row (successesInARow()). With floor 0 and
+// window 1 (the lock) the (K - 1) N trials before the stop run without
+// noise, so eq. 4 does not move the actor in them; later trials could only
+// lose the controller (an elimination changes the actor).
+//
 // Thread safety: one schedule per agent; not shared.
 #pragma once
 
@@ -73,6 +80,7 @@ class SuccessSettling {
     successes_ += Index(success) - Index(flags_[slot]);
     flags_[slot] = success;
     ++trials_;
+    inARow_ = success ? inARow_ + 1 : 0;
   }
 
   /// m, see the file comment; exactly 1 when off or before any success.
@@ -87,6 +95,8 @@ class SuccessSettling {
   [[nodiscard]] Index successes() const noexcept { return successes_; }
   /// Trials recorded in all.
   [[nodiscard]] std::uint64_t trials() const noexcept { return trials_; }
+  /// Successes in a row up to the last recorded outcome (0 after a failure).
+  [[nodiscard]] std::uint64_t successesInARow() const noexcept { return inARow_; }
   [[nodiscard]] const Params& params() const noexcept { return params_; }
 
  private:
@@ -94,6 +104,7 @@ class SuccessSettling {
   std::vector<bool> flags_;  // ring of the last `window` outcomes
   Index successes_ = 0;
   std::uint64_t trials_ = 0;
+  std::uint64_t inARow_ = 0;
 };
 
 /// The train() trial callback that records each trial's success (a task
@@ -128,16 +139,26 @@ std::optional<bool> settleOnGreedyEpisode(SuccessSettling& settling, Agent& agen
 }
 
 /// The train() trial callback of greedy gating: settleOnGreedyEpisode after
-/// every trial (trial = stats.trial + 1), on the task being trained.
+/// every trial (trial = stats.trial + 1), on the task being trained. With
+/// stopWhenKept K > 0 it returns false, ending train() after that trial,
+/// once K greedy episodes in a row succeeded (0: never; see the file comment).
+/// Throws std::invalid_argument when every < 1 or stopWhenKept < 0.
 /// @param settling, agent, task must outlive the callback.
 template <class Agent, Task T>
 [[nodiscard]] auto greedySettlingCallback(SuccessSettling& settling, Agent& agent, T& task,
-                                          std::int64_t every, std::uint64_t seed) {
+                                          std::int64_t every, std::uint64_t seed,
+                                          std::int64_t stopWhenKept = 0) {
   if (every < 1)
     throw std::invalid_argument("greedySettlingCallback: every must be >= 1 trial, got " +
                                 std::to_string(every));
-  return [&settling, &agent, &task, every, seed](const TrialStats& stats) {
+  if (stopWhenKept < 0)
+    throw std::invalid_argument(
+        "greedySettlingCallback: stopWhenKept must be >= 0 (0: never), "
+        "got " +
+        std::to_string(stopWhenKept));
+  return [&settling, &agent, &task, every, seed, stopWhenKept](const TrialStats& stats) {
     (void)settleOnGreedyEpisode(settling, agent, task, stats.trial + 1, every, seed);
+    return !(stopWhenKept > 0 && settling.successesInARow() >= std::uint64_t(stopWhenKept));
   };
 }
 
