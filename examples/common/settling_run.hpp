@@ -152,7 +152,7 @@ class SettlingRun {
   }
   /// The stop rule holds: run.stop_when_kept > 0 greedy episodes in a row succeeded.
   [[nodiscard]] bool kept() const noexcept {
-    return config_.stopWhenKept > 0 && keptEpisodes() >= config_.stopWhenKept;
+    return settling_ && settling_->keptFor(config_.stopWhenKept);
   }
   /// Learning trial `trial` (from 1, not yet passed to afterTrial) may be the
   /// run's last: its greedy episode, if it succeeds, makes kept() true. For

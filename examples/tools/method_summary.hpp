@@ -105,6 +105,14 @@ struct MethodSummary {
 
 namespace detail {
 
+/// The median, smallest and largest of a non-empty list.
+inline void medianMinMax(const std::vector<double>& v, double& med, double& lo, double& hi) {
+  med = median(v);
+  const auto [a, b] = std::minmax_element(v.begin(), v.end());
+  lo = *a;
+  hi = *b;
+}
+
 /// The runs grouped by (task, method), in the order of findRunFolders().
 [[nodiscard]] inline std::vector<std::vector<const RunFolder*>> groupByMethod(
     const std::vector<RunFolder>& runs) {
@@ -198,11 +206,8 @@ namespace detail {
       s.lastWindowAtLeastHalf += rate.back() >= 0.5;
       length.push_back(steps / static_cast<double>(w));
     }
-    if (!first.empty()) {
-      s.firstSuccessMedian = median(first);
-      s.firstSuccessMin = *std::min_element(first.begin(), first.end());
-      s.firstSuccessMax = *std::max_element(first.begin(), first.end());
-    }
+    if (!first.empty())
+      detail::medianMinMax(first, s.firstSuccessMedian, s.firstSuccessMin, s.firstSuccessMax);
     s.firstSuccessMedianAll = median(firstAll);
     s.trials = meanSd(trials);
     s.successes = meanSd(wins);
@@ -215,11 +220,8 @@ namespace detail {
     s.evalMeanReturn = meanSd(eval);
     s.perturbedSuccessRate = meanSd(perturbed);
     s.stoppedWhenKept = stoppedAt.size();
-    if (!stoppedAt.empty()) {
-      s.stoppedAtMedian = median(stoppedAt);
-      s.stoppedAtMin = *std::min_element(stoppedAt.begin(), stoppedAt.end());
-      s.stoppedAtMax = *std::max_element(stoppedAt.begin(), stoppedAt.end());
-    }
+    if (!stoppedAt.empty())
+      detail::medianMinMax(stoppedAt, s.stoppedAtMedian, s.stoppedAtMin, s.stoppedAtMax);
   }
   return out;
 }

@@ -1134,6 +1134,13 @@ TEST_CASE(
   fs::remove_all(f);
 }
 
+/// A config's task section started standing still with a short trial: a
+/// fresh actor's greedy episode stands, so the settling (and its stop rule)
+/// has something to act on from the first trial.
+const std::string kStandingStart =
+    "task:\n  start_angles: [0.0, 0.0, -0.04]\n  start_hip_x: 0.05\n"
+    "  start_target_offset: [0, 0, 0]\n  trial_seconds: 0.4\n  balance_seconds: 0.2\n";
+
 TEST_CASE(
     "aegsbfn-standup: the greedy-gated success settling is on by default, logs each greedy "
     "episode in settle-greedy.csv, acts once they stand, and a resumed run repeats it",
@@ -1141,13 +1148,9 @@ TEST_CASE(
   const fs::path on = freshDir("settle-on"), off = freshDir("settle-off"),
                  resumed = freshDir("settle-resumed"), cfg = freshDir("settle-cfg"),
                  defaults = freshDir("settle-defaults");
-  // Started standing still with a short trial, a fresh actor's greedy episode
-  // stands, so the settling has something to act on from the first trial.
   fs::create_directories(cfg);
   const std::string standing =
-      "task:\n  start_angles: [0.0, 0.0, -0.04]\n  start_hip_x: 0.05\n"
-      "  start_target_offset: [0, 0, 0]\n  trial_seconds: 0.4\n  balance_seconds: 0.2\n"
-      "noise:\n  settle_window: 2\n  settle_greedy_every: 1\n";
+      kStandingStart + "noise:\n  settle_window: 2\n  settle_greedy_every: 1\n";
   std::ofstream(cfg / "on.yaml") << standing << "  settle_floor: 0.1\n";
   std::ofstream(cfg / "off.yaml") << standing << "  settle_floor: 1\nrun:\n  stop_when_kept: 0\n";
   const std::string args = "--trials 4 --seed 2 --eval 0 --checkpoint-every 2";
@@ -1193,11 +1196,8 @@ TEST_CASE(
                  log = freshDir("stop-log");
   fs::create_directories(cfg);
   fs::create_directories(log);
-  // The standing start of the settling test: every greedy episode stands.
   const std::string standing =
-      "task:\n  start_angles: [0.0, 0.0, -0.04]\n  start_hip_x: 0.05\n"
-      "  start_target_offset: [0, 0, 0]\n  trial_seconds: 0.4\n  balance_seconds: 0.2\n"
-      "noise:\n  settle_window: 1\n  settle_floor: 0\n  settle_greedy_every: 2\n";
+      kStandingStart + "noise:\n  settle_window: 1\n  settle_floor: 0\n  settle_greedy_every: 2\n";
   std::ofstream(cfg / "stop.yaml") << standing << "run:\n  stop_when_kept: 2\n";
   std::ofstream(cfg / "off.yaml") << standing << "run:\n  stop_when_kept: 0\n";
   REQUIRE(run("--trials 10 --seed 2 --eval 1 --eval-perturbed 0 --config " +

@@ -97,6 +97,10 @@ class SuccessSettling {
   [[nodiscard]] std::uint64_t trials() const noexcept { return trials_; }
   /// Successes in a row up to the last recorded outcome (0 after a failure).
   [[nodiscard]] std::uint64_t successesInARow() const noexcept { return inARow_; }
+  /// The stop rule: k > 0 and at least k successes in a row (k <= 0: never).
+  [[nodiscard]] bool keptFor(std::int64_t k) const noexcept {
+    return k > 0 && inARow_ >= std::uint64_t(k);
+  }
   [[nodiscard]] const Params& params() const noexcept { return params_; }
 
  private:
@@ -158,7 +162,7 @@ template <class Agent, Task T>
         std::to_string(stopWhenKept));
   return [&settling, &agent, &task, every, seed, stopWhenKept](const TrialStats& stats) {
     (void)settleOnGreedyEpisode(settling, agent, task, stats.trial + 1, every, seed);
-    return !(stopWhenKept > 0 && settling.successesInARow() >= std::uint64_t(stopWhenKept));
+    return !settling.keptFor(stopWhenKept);
   };
 }
 
