@@ -9,14 +9,23 @@
 //     column of monitor.csv, up to the checkpoint's trial;
 //   - settle_greedy_every N: settle-greedy.csv, one line "trial,succeeded"
 //     (1 or 0) per greedy episode, cut back (atomically) to the lines of the
-//     checkpoint's trials; a killed run's later lines are dropped.
+//     checkpoint's trials; a killed run's later lines are dropped. With
+//     noise.settle_check_starts C each check writes 1 + C lines, the
+//     learning start's episode first, all with the check's trial.
 // Either way the resumed run sets the same noise scale and repeats the
 // uninterrupted run's trials.
 //
+// Perturbed check starts (noise.settle_check_starts C, ours): each greedy
+// check is the episode from the learning start followed by C episodes from
+// perturbed starts that the program draws for that check (the
+// perturbedStarts callable of afterTrial), each one outcome of the
+// settling (settleOnGreedyCheck); noise.settle_window counts checks, the
+// settling's window is that many checks' outcomes.
+//
 // The stop rule (run.stop_when_kept K, ours, not the paper's; the count is
 // SuccessSettling::successesInARow, success_settling.hpp): with greedy
-// gating, learning ends after the trial whose greedy episode is the K-th
-// success in a row (kept()). The count is rebuilt with the rest of the
+// gating, learning ends after the trial whose greedy check is the K-th in a
+// row all of whose episodes succeeded (kept()). The count is rebuilt with the rest of the
 // settling's state from settle-greedy.csv on a resume.
 //
 // A program holds one SettlingRun, calls begin() in beforeTraining (after
@@ -52,21 +61,36 @@ struct SettlingConfig {
   /// 0: the settling counts the learning trials' successes; N: it counts a
   /// greedy episode's after every N trials (logged in settle-greedy.csv).
   std::int64_t greedyEvery = 0;
-  /// run.stop_when_kept: learning ends once this many greedy episodes in a
+  /// run.stop_when_kept: learning ends once this many greedy checks in a
   /// row succeeded (0: the run learns its run.trials).
   std::int64_t stopWhenKept = 0;
+  /// noise.settle_check_starts: greedy episodes from perturbed starts, drawn
+  /// anew for each check by the program, that join the greedy episode from
+  /// the learning start in every check (0: that episode alone). Each
+  /// episode is one outcome of the settling; the window and the stop rule
+  /// count whole checks.
+  std::int64_t checkStarts = 0;
 
-  void declare(ParameterTable& t) {
+  /// Declares the noise.settle_* keys and run.stop_when_kept; with
+  /// perturbedCheckStarts (a program that draws perturbed starts and passes
+  /// them to SettlingRun::afterTrial) noise.settle_check_starts too.
+  void declare(ParameterTable& t, bool perturbedCheckStarts = false) {
     t.add("noise.settle_floor", &settle.floor,
           "success settling: noise factor when every trial of the window succeeded, in [0, 1] "
           "(1: off; not in the paper)");
     t.add("noise.settle_window", &settle.window,
-          "success settling: outcomes (trials, or greedy episodes) the success rate is taken over");
+          "success settling: learning trials, or greedy checks, the success rate is taken over");
     t.add("noise.settle_greedy_every", &greedyEvery,
           "success settling: 0 counts the learning trials' successes; N counts a greedy "
-          "episode's after every N trials");
+          "check's after every N trials");
+    if (perturbedCheckStarts) {
+      t.add("noise.settle_check_starts", &checkStarts,
+            "success settling: greedy episodes from perturbed starts (drawn anew each time) that "
+            "join each greedy check's episode from the learning start (0: none)");
+      t.atLeast("noise.settle_check_starts", 0);
+    }
     t.add("run.stop_when_kept", &stopWhenKept,
-          "end learning once this many greedy settling episodes in a row succeeded (0: learn "
+          "end learning once this many greedy settling checks in a row succeeded (0: learn "
           "run.trials; needs noise.settle_greedy_every > 0; not in the paper)");
     t.atLeast("noise.settle_greedy_every", 0);
     t.atLeast("run.stop_when_kept", 0);
@@ -80,15 +104,33 @@ struct SettlingConfig {
     if (stopWhenKept < 0)
       throw std::invalid_argument("run.stop_when_kept must be >= 0 (0: never stop early), got " +
                                   std::to_string(stopWhenKept));
+    if (checkStarts < 0)
+      throw std::invalid_argument("noise.settle_check_starts must be >= 0, got " +
+                                  std::to_string(checkStarts));
+    if (checkStarts > 0 && greedyEvery == 0)
+      throw std::invalid_argument(
+          "noise.settle_check_starts = " + std::to_string(checkStarts) +
+          " joins the greedy settling checks: it needs "
+          "noise.settle_greedy_every > 0 (or noise.settle_check_starts: 0)");
     if (stopWhenKept > 0 && (greedyEvery == 0 || !enabled()))
       throw std::invalid_argument(
           "run.stop_when_kept = " + std::to_string(stopWhenKept) +
-          " counts the greedy settling episodes: it needs noise.settle_greedy_every > 0 and "
+          " counts the greedy settling checks: it needs noise.settle_greedy_every > 0 and "
           "noise.settle_floor < 1 (or run.stop_when_kept: 0)");
     (void)SuccessSettling(settle);
   }
 
   [[nodiscard]] bool enabled() const noexcept { return settle.floor < 1.0; }
+  /// Outcomes one greedy check records: its episode from the learning start
+  /// and checkStarts more.
+  [[nodiscard]] std::int64_t checkEpisodes() const noexcept { return 1 + checkStarts; }
+  /// The SuccessSettling of the settling: its window counts outcomes, so a
+  /// window of W checks is W checkEpisodes() outcomes.
+  [[nodiscard]] SuccessSettling::Params outcomeParams() const noexcept {
+    SuccessSettling::Params p = settle;
+    if (greedyEvery > 0) p.window = settle.window * Index(checkEpisodes());
+    return p;
+  }
 };
 
 class SettlingRun {
@@ -108,7 +150,7 @@ class SettlingRun {
     config_ = config;
     settling_.reset();
     if (!config.enabled()) return;
-    settling_.emplace(config.settle);
+    settling_.emplace(config.outcomeParams());
     const std::uint64_t done = agent.counters().trials;
     if (done > 0 && out) {
       if (config.greedyEvery == 0)
@@ -125,34 +167,66 @@ class SettlingRun {
   }
 
   /// After learning trial stats.trial + 1: records its outcome, or runs the
-  /// greedy episode when that trial is a multiple of greedy_every (seed:
-  /// the run's, for evaluateGreedy) and logs it; sets the noise scale.
-  template <class Agent, Task T>
-  void afterTrial(Agent& agent, T& task, const TrialStats& stats, std::uint64_t seed) {
+  /// greedy check when that trial is a multiple of greedy_every and logs it
+  /// (one line per episode); sets the noise scale. The check is one greedy
+  /// episode on task (seed: the run's, for evaluateGreedy) followed, with
+  /// noise.settle_check_starts C > 0, by perturbedStarts(trial, C): the
+  /// EvalResult of C greedy episodes from perturbed starts that the program
+  /// draws for this check.
+  template <class Agent, Task T, class PerturbedStarts>
+  void afterTrial(Agent& agent, T& task, const TrialStats& stats, std::uint64_t seed,
+                  PerturbedStarts&& perturbedStarts) {
     if (!settling_) return;
     const std::uint64_t trial = stats.trial + 1;
     if (config_.greedyEvery == 0) {
       settling_->record(stats.success.value_or(false));
       agent.noise().setTrialScale(settling_->scale());
-    } else if (const std::optional<bool> ok = settleOnGreedyEpisode(*settling_, agent, task, trial,
-                                                                    config_.greedyEvery, seed)) {
-      if (log_) {
-        *log_ << trial << ',' << (*ok ? 1 : 0) << std::endl;
-        if (!*log_) throw std::runtime_error(std::string("cannot write ") + kLogFile);
-      }
+      return;
     }
+    const std::optional<EvalResult> r =
+        settleOnGreedyCheck(*settling_, agent, trial, config_.greedyEvery, [&] {
+          EvalResult check = evaluateGreedy(agent, task, 1, seed);
+          if (config_.checkStarts > 0) {
+            const EvalResult more = perturbedStarts(trial, config_.checkStarts);
+            if (more.succeeded.size() != std::size_t(config_.checkStarts))
+              throw std::logic_error("SettlingRun: the check's perturbed starts returned " +
+                                     std::to_string(more.succeeded.size()) +
+                                     " outcomes, expected " + std::to_string(config_.checkStarts));
+            check.succeeded.insert(check.succeeded.end(), more.succeeded.begin(),
+                                   more.succeeded.end());
+            check.successes += more.successes;
+            check.episodes += more.episodes;
+          }
+          return check;
+        });
+    if (r && log_) {
+      for (const bool ok : r->succeeded) *log_ << trial << ',' << (ok ? 1 : 0) << '\n';
+      log_->flush();
+      if (!*log_) throw std::runtime_error(std::string("cannot write ") + kLogFile);
+    }
+  }
+
+  /// afterTrial for a program without perturbed check starts
+  /// (noise.settle_check_starts must be 0).
+  template <class Agent, Task T>
+  void afterTrial(Agent& agent, T& task, const TrialStats& stats, std::uint64_t seed) {
+    afterTrial(agent, task, stats, seed, [](std::uint64_t, std::int64_t) -> EvalResult {
+      throw std::logic_error(
+          "SettlingRun: noise.settle_check_starts > 0 needs a program that "
+          "draws perturbed starts");
+    });
   }
 
   /// The noise's trial scale m now (1 when off).
   [[nodiscard]] double scale() const noexcept { return settling_ ? settling_->scale() : 1.0; }
   [[nodiscard]] bool enabled() const noexcept { return settling_.has_value(); }
-  /// Greedy episodes in a row that succeeded, up to the last one run.
-  [[nodiscard]] std::int64_t keptEpisodes() const noexcept {
-    return settling_ ? std::int64_t(settling_->successesInARow()) : 0;
+  /// Greedy checks in a row all of whose episodes succeeded, up to the last one run.
+  [[nodiscard]] std::int64_t keptChecks() const noexcept {
+    return settling_ ? std::int64_t(settling_->successesInARow()) / config_.checkEpisodes() : 0;
   }
-  /// The stop rule holds: run.stop_when_kept > 0 greedy episodes in a row succeeded.
+  /// The stop rule holds: run.stop_when_kept > 0 greedy checks in a row succeeded.
   [[nodiscard]] bool kept() const noexcept {
-    return settling_ && settling_->keptFor(config_.stopWhenKept);
+    return settling_ && settling_->keptFor(config_.stopWhenKept * config_.checkEpisodes());
   }
   /// Learning trial `trial` (from 1, not yet passed to afterTrial) may be the
   /// run's last: its greedy episode, if it succeeds, makes kept() true. For
@@ -160,7 +234,7 @@ class SettlingRun {
   [[nodiscard]] bool mayStopAfter(std::uint64_t trial) const noexcept {
     return settling_ && config_.stopWhenKept > 0 && config_.greedyEvery > 0 &&
            trial % std::uint64_t(config_.greedyEvery) == 0 &&
-           keptEpisodes() + 1 >= config_.stopWhenKept;
+           keptChecks() + 1 >= config_.stopWhenKept;
   }
 
  private:

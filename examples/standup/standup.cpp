@@ -151,7 +151,9 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
       if (first || every || last || trial == 1)
         t.recording()->writeCsv((*out / trajectoryName(trial)).string());
     }
-    settlingRun.afterTrial(a, t, s, run.seed);
+    settlingRun.afterTrial(a, t, s, run.seed, [&](std::uint64_t trial, std::int64_t n) {
+      return checkStarts(a, trial, n);
+    });
   }
 
   /// --inspect: see addFlags. The standing state s* is the last state of
@@ -279,11 +281,31 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
   template <class Agent>
   aegsbfn::EvalResult perturbedEvaluation(Agent& a) const {
     constexpr std::uint64_t kPerturbedStream = 0x70657274;  // "pert"
+    return greedyFromPerturbedStarts(a, aegsbfn::RandomStream(run.seed, kPerturbedStream),
+                                     perturbedEpisodes);
+  }
+
+  /// The perturbed starts of the settling's greedy check after learning
+  /// trial `trial` (noise.settle_check_starts): n starts drawn from
+  /// RandomStream(seed, kCheckStream).split(trial), a stream apart from the
+  /// perturbed evaluation's, so the evaluation's starts are not the ones the
+  /// settling was gated on, and every check draws new ones.
+  template <class Agent>
+  aegsbfn::EvalResult checkStarts(Agent& a, std::uint64_t trial, std::int64_t n) const {
+    constexpr std::uint64_t kCheckStream = 0x63686B73;  // "chks"
+    return greedyFromPerturbedStarts(a, aegsbfn::RandomStream(run.seed, kCheckStream).split(trial),
+                                     n);
+  }
+
+  /// n greedy episodes, episode k from the perturbed start drawn from
+  /// root.split(k) (perturbedStart, task.perturb_* ranges).
+  template <class Agent>
+  aegsbfn::EvalResult greedyFromPerturbedStarts(Agent& a, const aegsbfn::RandomStream& root,
+                                                std::int64_t n) const {
     aegsbfn::EvalResult r;
-    r.episodes = perturbedEpisodes;
-    const aegsbfn::RandomStream root(run.seed, kPerturbedStream);
+    r.episodes = n;
     double sum = 0.0, length = 0.0;
-    for (std::int64_t k = 0; k < perturbedEpisodes; ++k) {
+    for (std::int64_t k = 0; k < n; ++k) {
       aegsbfn::RandomStream rng = root.split(std::uint64_t(k));
       StandUpTask t(
           aegsbfn::examples::perturbedStart(task, perturbation, rng, targetLower, targetUpper));
@@ -295,9 +317,9 @@ struct StandUpProgram : aegsbfn::examples::StandUpSetup {
       sum += e.meanReturn;
       length += e.meanLength;
     }
-    if (perturbedEpisodes > 0) {
-      r.meanReturn = sum / double(perturbedEpisodes);
-      r.meanLength = length / double(perturbedEpisodes);
+    if (n > 0) {
+      r.meanReturn = sum / double(n);
+      r.meanLength = length / double(n);
     }
     return r;
   }

@@ -170,7 +170,7 @@ struct StandUpSetup {
           "value scaling (on when v1 > v0; off by default): full noise where V(s) <= v0");
     t.add("noise.v1", &noise.v1, "value scaling: noise times min_scale where V(s) >= v1");
     t.add("noise.min_scale", &noise.minScale, "value scaling: the smallest factor, in [0, 1]");
-    settling.declare(t);
+    settling.declare(t, /*perturbedCheckStarts=*/true);
     t.add("run.eval_perturbed", &perturbedEpisodes,
           "greedy episodes from perturbed starts (task.perturb_*) after learning and with "
           "--replay (0: none)");

@@ -29,6 +29,7 @@
 #include "common/number_parse.hpp"
 #include "common/parameter_table.hpp"
 #include "common/settling_run.hpp"
+#include "succeeding_task.hpp"
 #include "test_types.hpp"
 
 namespace fs = std::filesystem;
@@ -681,7 +682,7 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "SettlingRun: the stop rule counts the greedy episodes that succeeded in a row, rebuilt "
+    "SettlingRun: the stop rule counts the greedy checks that succeeded in a row, rebuilt "
     "from settle-greedy.csv on a resume, and needs the greedy settling",
     "[programs][settling]") {
   const fs::path dir = freshDir("settling-stop");
@@ -697,21 +698,21 @@ TEST_CASE(
   };
   // at trial 20 the last two episodes stood (15, 20); the failure at 10 reset the count
   const SettlingRun two = resumedAt(20, 2);
-  CHECK(two.keptEpisodes() == 2);
+  CHECK(two.keptChecks() == 2);
   CHECK(two.kept());
   const SettlingRun three = resumedAt(20, 3);
-  CHECK(three.keptEpisodes() == 2);
+  CHECK(three.keptChecks() == 2);
   CHECK_FALSE(three.kept());
   CHECK(three.mayStopAfter(25));        // a third success there would stop
   CHECK_FALSE(three.mayStopAfter(24));  // no greedy episode after trial 24
   // at trial 25 the episode there fell: the count starts again
   const SettlingRun fell = resumedAt(25, 1);
-  CHECK(fell.keptEpisodes() == 0);
+  CHECK(fell.keptChecks() == 0);
   CHECK_FALSE(fell.kept());
   CHECK(fell.mayStopAfter(30));
   // off (0): never kept, whatever stood
   const SettlingRun off = resumedAt(20, 0);
-  CHECK(off.keptEpisodes() == 2);
+  CHECK(off.keptChecks() == 2);
   CHECK_FALSE(off.kept());
   CHECK_FALSE(off.mayStopAfter(25));
 
@@ -720,7 +721,7 @@ TEST_CASE(
   SettlingRun r;
   const SettlingConfig learningTrials{.settle = {.window = 4, .floor = 0.0}, .stopWhenKept = 3};
   CHECK_THROWS_WITH(r.begin(learningTrials, b, dir),
-                    Catch::Contains("run.stop_when_kept = 3 counts the greedy settling episodes: "
+                    Catch::Contains("run.stop_when_kept = 3 counts the greedy settling checks: "
                                     "it needs noise.settle_greedy_every > 0 and "
                                     "noise.settle_floor < 1"));
   const SettlingConfig settlingOff{.greedyEvery = 5, .stopWhenKept = 3};  // floor 1
@@ -730,5 +731,93 @@ TEST_CASE(
   CHECK_THROWS_WITH(
       r.begin(negative, b, dir),
       Catch::Contains("run.stop_when_kept must be >= 0 (0: never stop early), got -1"));
+  fs::remove_all(dir);
+}
+
+namespace {
+aegsbfn::EvalResult outcomes(std::vector<bool> flags) {
+  aegsbfn::EvalResult r;
+  r.episodes = std::int64_t(flags.size());
+  for (const bool ok : flags) r.successes += ok ? 1 : 0;
+  r.succeeded = std::move(flags);
+  return r;
+}
+}  // namespace
+
+TEST_CASE(
+    "SettlingRun with noise.settle_check_starts C: each check is the learning start's episode "
+    "and C perturbed ones, logged a line each, and the window and the stop rule count whole checks",
+    "[programs][settling]") {
+  const fs::path dir = freshDir("settling-checks");
+  fs::create_directories(dir);
+  const fs::path log = dir / SettlingRun::kLogFile;
+  const SettlingConfig config{
+      .settle = {.window = 1, .floor = 0.0}, .greedyEvery = 5, .stopWhenKept = 2, .checkStarts = 2};
+  CHECK(config.checkEpisodes() == 3);
+  CHECK(config.outcomeParams().window == 3);
+
+  // learning: after trial 5 a check whose second perturbed start falls
+  SettlingAgent a = settlingAgent(0);
+  SettlingRun r;
+  r.begin(config, a, dir);
+  aegsbfn::test::AlwaysSucceeds task;
+  std::vector<std::pair<std::uint64_t, std::int64_t>> asked;
+  std::vector<std::vector<bool>> perturbed{{true, false}, {true, true}, {true, true}};
+  auto starts = [&](std::uint64_t trial, std::int64_t n) {
+    asked.emplace_back(trial, n);
+    return outcomes(perturbed.at(asked.size() - 1));
+  };
+  for (std::uint64_t t = 0; t < 15; ++t) {
+    aegsbfn::TrialStats s;
+    s.trial = t;
+    r.afterTrial(a, task, s, 1, starts);
+    if (t + 1 == 5) {
+      CHECK(r.scale() == Approx(1.0 / 3.0));  // 2 of the check's 3 stood
+      CHECK(r.keptChecks() == 0);
+    }
+    if (t + 1 == 10) {
+      CHECK(r.scale() == 0.0);
+      CHECK(r.keptChecks() == 1);
+      CHECK_FALSE(r.kept());
+      CHECK(r.mayStopAfter(15));
+    }
+  }
+  CHECK(asked == std::vector<std::pair<std::uint64_t, std::int64_t>>{{5, 2}, {10, 2}, {15, 2}});
+  CHECK(r.keptChecks() == 2);
+  CHECK(r.kept());
+  {
+    std::ifstream in(log);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    CHECK(text == "5,1\n5,1\n5,0\n10,1\n10,1\n10,1\n15,1\n15,1\n15,1\n");
+  }
+
+  // a resume at trial 10 rebuilds the same state from the log and cuts trial 15's lines
+  SettlingAgent b = settlingAgent(10);
+  SettlingRun resumed;
+  resumed.begin(config, b, dir);
+  CHECK(resumed.scale() == 0.0);
+  CHECK(resumed.keptChecks() == 1);
+  CHECK_FALSE(resumed.kept());
+
+  // a program that returns the wrong number of outcomes is a logic error, named
+  SettlingAgent c = settlingAgent(0);
+  SettlingRun wrong;
+  wrong.begin(config, c, std::nullopt);
+  aegsbfn::TrialStats s;
+  s.trial = 4;
+  CHECK_THROWS_WITH(
+      wrong.afterTrial(c, task, s, 1, [](std::uint64_t, std::int64_t) { return outcomes({true}); }),
+      Catch::Contains("returned 1 outcomes, expected 2"));
+  // the checks' perturbed starts need the greedy checks; a negative count is refused
+  SettlingConfig noGreedy = config;
+  noGreedy.greedyEvery = 0;
+  noGreedy.stopWhenKept = 0;
+  CHECK_THROWS_WITH(wrong.begin(noGreedy, c, std::nullopt),
+                    Catch::Contains("noise.settle_check_starts = 2 joins the greedy settling "
+                                    "checks: it needs noise.settle_greedy_every > 0"));
+  SettlingConfig negative = config;
+  negative.checkStarts = -1;
+  CHECK_THROWS_WITH(wrong.begin(negative, c, std::nullopt),
+                    Catch::Contains("noise.settle_check_starts must be >= 0, got -1"));
   fs::remove_all(dir);
 }

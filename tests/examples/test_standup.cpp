@@ -14,6 +14,7 @@
 #include <fstream>
 #include <limits>
 #include <numbers>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -1242,9 +1243,56 @@ TEST_CASE(
   CHECK(runLogged("--trials 2 --config " + (cfg / "bad.yaml").string() + " --out " + none.string(),
                   log / "bad.log") == 2);
   CHECK_THAT(fileText(log / "bad.log"),
-             Catch::Contains("run.stop_when_kept = 3 counts the greedy settling episodes"));
+             Catch::Contains("run.stop_when_kept = 3 counts the greedy settling checks"));
   CHECK_FALSE(fs::exists(none));
   for (const fs::path& d : {out, cfg, log, full, none}) fs::remove_all(d);
+}
+
+TEST_CASE(
+    "aegsbfn-standup: noise.settle_check_starts adds perturbed starts, drawn anew for each check, "
+    "to every greedy check, a settle-greedy.csv line each, and a resumed run repeats them",
+    "[standup][program]") {
+  const fs::path out = freshDir("checks"), resumed = freshDir("checks-resumed"),
+                 cfg = freshDir("checks-cfg"), log = freshDir("checks-log");
+  fs::create_directories(cfg);
+  fs::create_directories(log);
+  std::ofstream(cfg / "checks.yaml")
+      << kStandingStart
+      << "  perturb_joint_angle: 0.2\n"  // wide enough that some checks' starts fall
+         "noise:\n  settle_window: 1\n  settle_floor: 0\n  settle_greedy_every: 2\n"
+         "  settle_check_starts: 3\nrun:\n  stop_when_kept: 0\n";
+  const std::string config = " --config " + (cfg / "checks.yaml").string();
+  REQUIRE(run("--trials 6 --seed 3 --eval 0 --checkpoint-every 2" + config + " --out " +
+              out.string()) == 0);
+  const std::vector<std::string> checks = lines(out / "settle-greedy.csv");
+  REQUIRE(checks.size() == 12);  // after trials 2, 4 and 6: the learning start, then 3 drawn
+  std::set<std::string> perturbed;
+  for (std::size_t k = 0; k < checks.size(); ++k) {
+    INFO("line " << k + 1 << ": " << checks[k]);
+    CHECK(checks[k].substr(0, 2) == std::to_string(2 * (k / 4 + 1)) + ",");
+    if (k % 4 == 0) CHECK(checks[k].back() == '1');  // the standing start stands
+    if (k % 4 != 0) perturbed.insert(checks[k].substr(2));
+  }
+  CHECK(perturbed == std::set<std::string>{"0", "1"});  // some drawn starts stand, some fall
+
+  REQUIRE(run("--trials 2 --seed 3 --eval 0 --checkpoint-every 2" + config + " --out " +
+              resumed.string()) == 0);
+  REQUIRE(run("--trials 6 --extend-trials --eval 0 --config " + (resumed / "config.yaml").string() +
+              " --resume " + (resumed / "checkpoints/checkpoint-0000000002.aegc").string() +
+              " --out " + resumed.string()) == 0);
+  CHECK(lines(resumed / "settle-greedy.csv") == checks);
+  CHECK(rowsWithoutTime(resumed / "monitor.csv") == rowsWithoutTime(out / "monitor.csv"));
+
+  // the perturbed starts join greedy checks: without them the key is refused, named
+  std::ofstream(cfg / "bad.yaml") << "noise:\n  settle_greedy_every: 0\n  settle_check_starts: "
+                                     "2\nrun:\n  stop_when_kept: 0\n";
+  const fs::path none = freshDir("checks-none");
+  CHECK(runLogged("--trials 2 --config " + (cfg / "bad.yaml").string() + " --out " + none.string(),
+                  log / "bad.log") == 2);
+  CHECK_THAT(fileText(log / "bad.log"),
+             Catch::Contains("noise.settle_check_starts = 2 joins the greedy settling checks"));
+  CHECK_FALSE(fs::exists(none));
+  for (const fs::path& d : {out, resumed, cfg, log, none}) fs::remove_all(d);
 }
 
 TEST_CASE(

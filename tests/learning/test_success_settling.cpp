@@ -17,6 +17,7 @@
 #include "aegsbfn/learning/train.hpp"
 #include "aegsbfn/learning/value_scaled_low_pass_noise.hpp"
 #include "learning_test_support.hpp"
+#include "succeeding_task.hpp"
 #include "test_types.hpp"
 
 using namespace aegsbfn;
@@ -105,20 +106,7 @@ TEST_CASE(
 
 namespace {
 /// One step, always a success: the settling sees a success every trial.
-struct AlwaysSucceeds {
-  using State = Vector<double, 2>;
-  using Action = Vector<double, 1>;
-  State reset(RandomStream&) { return State(0.5, 0.0); }
-  Transition<State> step(const Action&) {
-    Transition<State> t;
-    t.next = State(0.5, 0.0);
-    t.reward = 0.0;
-    t.truncated = true;
-    return t;
-  }
-  [[nodiscard]] bool success() const { return true; }
-};
-static_assert(Task<AlwaysSucceeds>);
+using aegsbfn::test::AlwaysSucceeds;
 
 using SettlingAgent = ActorCritic<2, 1, AGsbfnGrowth, AGsbfnGrowth, ValueScaledLowPassNoise>;
 
@@ -213,4 +201,41 @@ TEST_CASE(
   CHECK(b.counters().trials == 30);
   CHECK_THROWS_WITH((void)greedySettlingCallback(again, b, task, 3, 5, -1),
                     Catch::Contains("stopWhenKept must be >= 0 (0: never), got -1"));
+}
+
+TEST_CASE(
+    "settleOnGreedyCheck records every episode of a check in order, only on the check's trials, "
+    "and a window of E outcomes is the last check of E episodes",
+    "[learning][settling]") {
+  SettlingAgent agent = makeSettlingAgent();
+  SuccessSettling settling({.window = 3, .floor = 0.0});  // a window of one 3-episode check
+  int calls = 0;
+  std::vector<std::vector<bool>> checks{
+      {true, false, true}, {true, true, true}, {false, true, true}};
+  auto check = [&] {
+    EvalResult r;
+    r.succeeded = checks.at(std::size_t(calls++));
+    r.episodes = Index(r.succeeded.size());
+    for (const bool ok : r.succeeded) r.successes += ok ? 1 : 0;
+    return r;
+  };
+  CHECK_FALSE(settleOnGreedyCheck(settling, agent, 4, 5, check).has_value());
+  CHECK(calls == 0);  // not a check's trial: the check is not run
+  const std::optional<EvalResult> first = settleOnGreedyCheck(settling, agent, 5, 5, check);
+  REQUIRE(first.has_value());
+  CHECK(first->successes == 2);
+  CHECK(settling.trials() == 3);
+  CHECK(settling.successes() == 2);
+  CHECK(settling.successesInARow() == 1);  // the last episode only: the order is kept
+  CHECK(agent.noise().trialScale() == Approx(1.0 - 2.0 / 3.0).epsilon(1e-15));
+  (void)settleOnGreedyCheck(settling, agent, 10, 5, check);
+  CHECK(settling.successesInARow() == 4);
+  CHECK(agent.noise().trialScale() == 0.0);  // all of the last check stood: the lock
+  (void)settleOnGreedyCheck(settling, agent, 15, 5, check);
+  CHECK(settling.successesInARow() == 2);
+  CHECK(settling.successes() == 2);  // the window is the last check alone
+  CHECK(agent.noise().trialScale() == Approx(1.0 / 3.0).epsilon(1e-15));
+  CHECK(calls == 3);
+  CHECK_THROWS_WITH(settleOnGreedyCheck(settling, agent, 5, 0, check),
+                    Catch::Contains("settleOnGreedyCheck: every must be >= 1 trial, got 0"));
 }

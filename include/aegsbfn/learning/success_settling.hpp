@@ -31,6 +31,14 @@
 // actor itself succeeds. The greedy episode does not change the agent
 // (evaluateGreedy), so only the scale it sets changes the learning run.
 //
+// Checks of several episodes (settleOnGreedyCheck; ours): a check may be
+// more than one greedy episode, for example one from the learning start and
+// a few from perturbed starts drawn anew for each check. Every episode is
+// one recorded outcome, in order, so m falls only as far as the share of
+// the check's starts the controller masters: a controller that stands from
+// the learning start alone keeps part of its exploration, and eq. 4 keeps
+// learning from it until the perturbed starts stand too.
+//
 // Ending learning on a kept controller (greedySettlingCallback's
 // stopWhenKept K; ours): learning ends after the trial whose greedy episode
 // is the K-th success in a row (successesInARow()). With floor 0 and
@@ -46,6 +54,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "aegsbfn/core/error.hpp"
@@ -123,11 +132,35 @@ template <class Agent>
   };
 }
 
-/// Greedy gating, one step: when `trial` (1-based, the trials finished) is
-/// a multiple of `every`, runs one greedy episode of agent on task
-/// (evaluateGreedy(agent, task, 1, seed)), records whether it succeeded and
-/// sets the agent's noise trial scale. Returns the episode's success when
-/// one was run. Throws std::invalid_argument when every < 1.
+/// Greedy gating over a check of several episodes, one step: when `trial`
+/// (1-based, the trials finished) is a multiple of `every`, calls check()
+/// (any callable returning the EvalResult of greedy episodes, for example
+/// one from the learning start and a few from perturbed starts), records
+/// each episode's outcome in order (EvalResult::succeeded) and sets the
+/// agent's noise trial scale. Returns the check's result when one was run.
+/// A check of E episodes records E outcomes, so a window of E outcomes is
+/// the last check, and successesInARow() >= K E means the last K checks all
+/// succeeded. Throws std::invalid_argument when every < 1.
+template <class Agent, class Check>
+std::optional<EvalResult> settleOnGreedyCheck(SuccessSettling& settling, Agent& agent,
+                                              std::uint64_t trial, std::int64_t every,
+                                              Check&& check) {
+  static_assert(std::is_invocable_r_v<EvalResult, Check&>,
+                "settleOnGreedyCheck: check() must return an EvalResult");
+  if (every < 1)
+    throw std::invalid_argument("settleOnGreedyCheck: every must be >= 1 trial, got " +
+                                std::to_string(every));
+  if (trial == 0 || trial % std::uint64_t(every) != 0) return std::nullopt;
+  EvalResult r = check();
+  for (const bool ok : r.succeeded) settling.record(ok);
+  agent.noise().setTrialScale(settling.scale());
+  return r;
+}
+
+/// Greedy gating, one step: settleOnGreedyCheck with a check of one greedy
+/// episode of agent on task (evaluateGreedy(agent, task, 1, seed)). Returns
+/// the episode's success when one was run. Throws std::invalid_argument
+/// when every < 1.
 template <class Agent, Task T>
 std::optional<bool> settleOnGreedyEpisode(SuccessSettling& settling, Agent& agent, T& task,
                                           std::uint64_t trial, std::int64_t every,
@@ -135,11 +168,10 @@ std::optional<bool> settleOnGreedyEpisode(SuccessSettling& settling, Agent& agen
   if (every < 1)
     throw std::invalid_argument("settleOnGreedyEpisode: every must be >= 1 trial, got " +
                                 std::to_string(every));
-  if (trial == 0 || trial % std::uint64_t(every) != 0) return std::nullopt;
-  const bool success = evaluateGreedy(agent, task, 1, seed).successes == 1;
-  settling.record(success);
-  agent.noise().setTrialScale(settling.scale());
-  return success;
+  const std::optional<EvalResult> r = settleOnGreedyCheck(
+      settling, agent, trial, every, [&] { return evaluateGreedy(agent, task, 1, seed); });
+  if (!r) return std::nullopt;
+  return r->successes == 1;
 }
 
 /// The train() trial callback of greedy gating: settleOnGreedyEpisode after
