@@ -25,8 +25,8 @@
 // The stop rule (run.stop_when_kept K, ours, not the paper's; the count is
 // SuccessSettling::successesInARow, success_settling.hpp): with greedy
 // gating, learning ends after the trial whose greedy check is the K-th in a
-// row all of whose episodes succeeded (kept()). The count is rebuilt with the rest of the
-// settling's state from settle-greedy.csv on a resume.
+// row all of whose episodes succeeded (kept()). The count is rebuilt with
+// the rest of the settling's state from settle-greedy.csv on a resume.
 //
 // A program holds one SettlingRun, calls begin() in beforeTraining (after
 // a resume has restored the agent) and afterTrial() after each learning
@@ -192,6 +192,9 @@ class SettlingRun {
               throw std::logic_error("SettlingRun: the check's perturbed starts returned " +
                                      std::to_string(more.succeeded.size()) +
                                      " outcomes, expected " + std::to_string(config_.checkStarts));
+            // the whole check's episodes, in order (means are not used here)
+            check.returns.insert(check.returns.end(), more.returns.begin(), more.returns.end());
+            check.lengths.insert(check.lengths.end(), more.lengths.begin(), more.lengths.end());
             check.succeeded.insert(check.succeeded.end(), more.succeeded.begin(),
                                    more.succeeded.end());
             check.successes += more.successes;
